@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(SpudLab VERSION 0.1.0 LANGUAGES CXX)
+
+# SpudLab: identification of jack-up support fixity from 1:210 model tests.
+# Folders are one library target each (see docs/ARCHITECTURE.md):
+#   core/         spudlab_core         structural model, analyses, DSP, session (no Qt)
+#   acquisition/  spudlab_acquisition  oscilloscope import, excitation signals (no Qt)
+#   calibration/  spudlab_calibration  static/impact fits, model updating (no Qt)
+#   app/          spudlab-cli, spudlab front ends
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_TESTING "Build the test suite" ON)
+option(SPUDLAB_BUILD_GUI "Build the Qt desktop application" ON)
+option(SPUDLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
+set(SPUDLAB_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SpudlabHelpers)
+
+if(SPUDLAB_SANITIZE)
+  add_compile_options(-fsanitize=${SPUDLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SPUDLAB_SANITIZE})
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(Ceres REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the bundled resources live, for the tests and the uninstalled executables.
+set(SPUDLAB_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+# Where the lab's shared reference files live (real oscilloscope exports, spec).
+set(SPUDLAB_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+
+add_subdirectory(core)
+add_subdirectory(acquisition)
+add_subdirectory(calibration)
+add_subdirectory(app)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SPUDLAB_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

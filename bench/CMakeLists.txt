@@ -1,0 +1,6 @@
+# Google Benchmark suite (Release builds). Each bench_*.cpp is one area's benchmarks.
+file(GLOB _benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+if(_benches)
+  add_executable(spudlab-bench ${_benches})
+  target_link_libraries(spudlab-bench PRIVATE spudlab_core spudlab_acquisition spudlab_calibration benchmark::benchmark_main)
+endif()

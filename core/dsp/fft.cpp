@@ -1,0 +1,79 @@
+#include "core/dsp/fft.h"
+
+#include <fftw3.h>
+
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "core/util/error.h"
+
+namespace spud::dsp {
+namespace {
+
+// Plans are made once per length with FFTW_ESTIMATE (deterministic: the same plan,
+// hence the same bits, on every run) on aligned scratch arrays and executed with the
+// new-array interface, which FFTW documents as thread-safe.
+struct PlanPair {
+  fftw_plan forward = nullptr;
+  fftw_plan backward = nullptr;
+};
+
+std::mutex& plannerMutex() {
+  static std::mutex m;
+  return m;
+}
+
+const PlanPair& plansFor(Eigen::Index n) {
+  static std::map<Eigen::Index, PlanPair> cache;
+  std::lock_guard<std::mutex> lock(plannerMutex());
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  double* in = fftw_alloc_real(static_cast<size_t>(n));
+  fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(n / 2 + 1));
+  PlanPair p;
+  p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE | FFTW_UNALIGNED);
+  p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, FFTW_ESTIMATE | FFTW_UNALIGNED);
+  fftw_free(in);
+  fftw_free(out);
+  if (!p.forward || !p.backward) throw NumericalError("FFTW could not plan a transform of length " + std::to_string(n));
+  return cache.emplace(n, p).first->second;
+}
+
+}  // namespace
+
+Eigen::VectorXcd rfft(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index nfft) {
+  if (nfft < x.size() || nfft < 1)
+    throw Error("rfft: transform length " + std::to_string(nfft) + " is shorter than the signal (" +
+                std::to_string(x.size()) + " samples)");
+  Eigen::VectorXd padded = Eigen::VectorXd::Zero(nfft);
+  padded.head(x.size()) = x;
+  Eigen::VectorXcd X(nfft / 2 + 1);
+  fftw_execute_dft_r2c(plansFor(nfft).forward, padded.data(), reinterpret_cast<fftw_complex*>(X.data()));
+  return X;
+}
+
+Eigen::VectorXd irfft(const Eigen::Ref<const Eigen::VectorXcd>& X, Eigen::Index nfft) {
+  if (X.size() != nfft / 2 + 1)
+    throw Error("irfft: " + std::to_string(X.size()) + " lines do not match a length-" + std::to_string(nfft) +
+                " transform");
+  Eigen::VectorXcd work = X;  // c2r destroys its input
+  Eigen::VectorXd x(nfft);
+  fftw_execute_dft_c2r(plansFor(nfft).backward, reinterpret_cast<fftw_complex*>(work.data()), x.data());
+  return x / static_cast<double>(nfft);
+}
+
+Eigen::VectorXd rfftFrequencies(Eigen::Index nfft, double fs) {
+  return Eigen::VectorXd::LinSpaced(nfft / 2 + 1, 0.0, static_cast<double>(nfft / 2) * fs / static_cast<double>(nfft));
+}
+
+Eigen::Index fastFftLength(Eigen::Index minimum) {
+  for (Eigen::Index n = std::max<Eigen::Index>(minimum, 1);; ++n) {
+    Eigen::Index m = n;
+    for (int p : {2, 3, 5})
+      while (m % p == 0) m /= p;
+    if (m == 1) return n;
+  }
+}
+
+}  // namespace spud::dsp

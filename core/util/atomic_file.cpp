@@ -1,0 +1,80 @@
+#include "core/util/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "core/util/error.h"
+
+namespace spud {
+namespace {
+
+std::string sysError(const std::string& what, const std::filesystem::path& p) {
+  return what + " " + p.string() + ": " + std::strerror(errno);
+}
+
+void writeAll(int fd, std::string_view content, const std::filesystem::path& tmp) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw Error(sysError("cannot write", tmp));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  // A unique temporary name in the same folder, so rename() stays on one file system.
+  std::random_device rd;
+  const std::filesystem::path tmp =
+      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(sysError("cannot create", tmp));
+  try {
+    writeAll(fd, content, tmp);
+    if (::fsync(fd) != 0) throw Error(sysError("cannot flush", tmp));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(sysError("cannot close", tmp));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string msg = sysError("cannot replace", path);
+    ::unlink(tmp.c_str());
+    throw Error(msg);
+  }
+  // Make the rename itself durable.
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path.string(), "read error");
+  return ss.str();
+}
+
+}  // namespace spud
