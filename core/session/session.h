@@ -81,6 +81,10 @@ Session readSession(const std::filesystem::path& folderOrManifest);
 // Parses a manifest already in memory; `source` names it in errors.
 Session parseSession(const nlohmann::json& manifest, const std::string& source);
 
+// A location: "hull" or {"leg": i, "height": h}.
+Location parseLocation(const nlohmann::json& j, const std::string& source, const std::string& path);
+nlohmann::json locationToJson(const Location& l);
+
 // Rig block <-> JSON (v1 fields plus v1.x additions).
 RigSpec parseRig(const nlohmann::json& rig, const std::string& source);
 nlohmann::json rigToJson(const RigSpec& rig);

@@ -1,0 +1,26 @@
+#pragma once
+// Frequency-domain analysis of the complete structure (thesis eqs. 2.23-2.27).
+#include <Eigen/Core>
+#include <complex>
+#include <vector>
+
+#include "core/analysis/response.h"
+#include "core/model/damping.h"
+
+namespace spud {
+
+// Receptance G(i omega) = (-omega^2 M + i omega C + K)^-1 applied to the load patterns
+// B (n_dof x n_in): returns G B (n_dof x n_in).
+Eigen::MatrixXcd receptanceTimes(const StructuralMatrices& s, double omega, const Eigen::MatrixXd& B);
+
+// Transfer from the loads B to the outputs at omega: H = (i omega)^d S G B.
+Eigen::MatrixXcd outputTransfer(const FrameModel& model, const StructuralMatrices& s,
+                                const std::vector<OutputSpec>& outputs, const Eigen::MatrixXd& B, double omega);
+
+// Response cross-PSD S_y = H S_in H^H (eq. 2.27).
+Eigen::MatrixXcd propagatePsd(const Eigen::MatrixXcd& H, const Eigen::MatrixXcd& Sin);
+
+// Load pattern of a horizontal force at a location (1 N on that node's u component).
+Eigen::VectorXd forcePattern(const FrameModel& model, const Location& at, Component c = Component::U);
+
+}  // namespace spud

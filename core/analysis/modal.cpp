@@ -1,0 +1,64 @@
+#include "core/analysis/modal.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/model/frame_model.h"
+#include "core/util/error.h"
+
+namespace spud {
+
+Eigen::VectorXd ModalResult::frequencyHz() const { return omega / (2.0 * std::numbers::pi); }
+
+namespace {
+std::string label(const std::function<std::string(int)>& f, Eigen::Index i) {
+  return f ? f(static_cast<int>(i)) : "DOF " + std::to_string(i);
+}
+}  // namespace
+
+ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
+                          const std::function<std::string(int)>& dofLabel) {
+  const Eigen::Index n = K.rows();
+  if (n == 0) throw NumericalError("the model has no free degree of freedom (every DOF is restrained)");
+  if (!K.allFinite() || !M.allFinite()) throw NumericalError("the model's matrices contain NaN or infinite entries");
+  Eigen::LLT<Eigen::MatrixXd> mllt(M);
+  if (mllt.info() != Eigen::Success) {
+    Eigen::Index worst = 0;
+    M.diagonal().minCoeff(&worst);
+    throw NumericalError("the mass matrix is not positive definite: " + label(dofLabel, worst) +
+                         " has no mass or inertia (add a lumped mass or restrain it)");
+  }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+  if (es.info() != Eigen::Success) throw NumericalError("the eigenvalue solver did not converge");
+  const Eigen::VectorXd lambda = es.eigenvalues();
+  const double scale = lambda.cwiseAbs().maxCoeff();
+  // The eigenvalues carry an absolute error of about eps * lambda_max, so a mode below
+  // 1e-12 lambda_max is indistinguishable from zero. A zero or negative eigenvalue is a mechanism or a
+  // buckled structure; report the DOF that moves most in that mode.
+  if (lambda[0] <= 1e-12 * scale) {
+    Eigen::Index worst = 0;
+    es.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
+    std::ostringstream m;
+    if (lambda[0] < -1e-12 * scale)
+      m << "the stiffness matrix is not positive definite (omega^2 = " << lambda[0]
+        << "): the axial load exceeds the buckling load or a spring is negative; the instability moves "
+        << label(dofLabel, worst);
+    else
+      m << "the structure is a mechanism (a zero-frequency mode moves " << label(dofLabel, worst)
+        << "): check rig.legs[].support and rig.legs[].joints; a free structure cannot be analysed";
+    throw NumericalError(m.str());
+  }
+  ModalResult r;
+  r.omega = lambda.cwiseSqrt();
+  r.phi = es.eigenvectors();
+  return r;
+}
+
+ModalResult modalAnalysis(const FrameModel& model) {
+  return modalAnalysis(model.K(), model.M(), [&](int i) { return model.dofLabel(i); });
+}
+
+}  // namespace spud

@@ -1,0 +1,187 @@
+// session.json <-> Session (../shared/spec/session-v1.md).
+#include <filesystem>
+
+#include "core/session/json_fields.h"
+#include "core/session/session.h"
+#include "core/util/atomic_file.h"
+#include "core/util/error.h"
+
+namespace spud {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFormat = "spudlab-session/1";
+
+void checkFormat(const json& j, const std::string& source) {
+  const std::string f = jsonf::requiredString(j, "format", source, "");
+  // v1 and its additions v1.x are read; anything else is refused rather than misread.
+  if (f != kFormat && f.rfind(std::string(kFormat) + ".", 0) != 0)
+    jsonf::fail(source, "format", "unsupported session format '" + f + "' (this SpudLab reads " + kFormat + ")");
+}
+
+ChannelSpec parseChannel(const json& c, const std::string& source, const std::string& p) {
+  ChannelSpec ch;
+  ch.channel = jsonf::requiredString(c, "channel", source, p);
+  ch.quantity = jsonf::requiredString(c, "quantity", source, p);
+  static const char* known[] = {"force", "acceleration_x", "acceleration_y", "angular_velocity",
+                                "angular_acceleration", "displacement_x", "voltage"};
+  bool ok = false;
+  for (const char* k : known) ok |= ch.quantity == k;
+  if (!ok)
+    jsonf::fail(source, p + ".quantity",
+                "unknown quantity '" + ch.quantity +
+                    "' (expected force, acceleration_x, acceleration_y, angular_velocity, angular_acceleration, "
+                    "displacement_x or voltage)");
+  ch.at = parseLocation(jsonf::require(c, "at", source, p), source, p + ".at");
+  ch.sensitivity = jsonf::number(c, "sensitivity", source, p);
+  if (ch.sensitivity == 0.0) jsonf::fail(source, p + ".sensitivity", "a sensitivity of 0 cannot be inverted");
+  ch.unit = jsonf::requiredString(c, "unit", source, p);
+  ch.sign = jsonf::number(c, "sign", 1.0, source, p);
+  if (ch.sign != 1.0 && ch.sign != -1.0) jsonf::fail(source, p + ".sign", "expected 1 or -1");
+  ch.delay = jsonf::number(c, "delay", 0.0, source, p);
+  return ch;
+}
+
+}  // namespace
+
+fs::path Session::resolve(const std::string& relative, const std::string& field) const {
+  const fs::path rel(relative);
+  if (relative.empty()) throw InputError(field, "empty path");
+  if (rel.is_absolute()) throw InputError(field, "absolute path '" + relative + "' refused: paths are relative to the session folder");
+  for (const auto& part : rel)
+    if (part == "..") throw InputError(field, "path '" + relative + "' refused: it leaves the session folder");
+  return folder / rel;
+}
+
+Session parseSession(const json& j, const std::string& source) {
+  jsonf::requireObject(j, source, "");
+  checkFormat(j, source);
+  Session s;
+  s.raw = j;
+  s.name = jsonf::string(j, "name", "", source, "");
+  s.rig = parseRig(jsonf::require(j, "rig", source, ""), source);
+
+  const json& chans = jsonf::array(j, "channels", source, "");
+  for (size_t i = 0; i < chans.size(); ++i) {
+    const std::string p = "channels[" + std::to_string(i) + "]";
+    ChannelSpec c = parseChannel(chans[i], source, p);
+    try {
+      validateLocation(s.rig, c.at, p + ".at");
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.where(), std::string(e.what()).substr(e.where().size() + 2));
+    }
+    for (const ChannelSpec& other : s.channels)
+      if (other.channel == c.channel) jsonf::fail(source, p + ".channel", "channel '" + c.channel + "' is mapped twice");
+    s.channels.push_back(c);
+  }
+
+  if (j.contains("static_tests") && !j["static_tests"].is_null()) {
+    const json& st = j["static_tests"];
+    if (st.contains("springs") && !st["springs"].is_null()) {
+      s.staticTests.springsFile = jsonf::requiredString(st["springs"], "file", source, "static_tests.springs");
+      s.staticTests.halfPlateLength = jsonf::number(st["springs"], "half_plate_length", 0.065, source, "static_tests.springs");
+    }
+    if (st.contains("legs") && !st["legs"].is_null()) {
+      s.staticTests.legsFile = jsonf::requiredString(st["legs"], "file", source, "static_tests.legs");
+      s.staticTests.gravity = jsonf::number(st["legs"], "gravity", 9.81, source, "static_tests.legs");
+    }
+  }
+  const json& impacts = jsonf::array(j, "impact_tests", source, "");
+  for (size_t i = 0; i < impacts.size(); ++i) {
+    const std::string p = "impact_tests[" + std::to_string(i) + "]";
+    ImpactTestSpec t;
+    t.record = jsonf::requiredString(impacts[i], "record", source, p);
+    for (const json& c : jsonf::array(impacts[i], "channels", source, p)) {
+      if (!c.is_string()) jsonf::fail(source, p + ".channels", "expected channel names");
+      t.channels.push_back(c.get<std::string>());
+    }
+    s.impactTests.push_back(t);
+  }
+  if (j.contains("identification") && !j["identification"].is_null()) {
+    const json& id = j["identification"];
+    const std::string p = "identification";
+    IdentificationSpec spec;
+    const json& sub = jsonf::require(id, "substructure", source, p);
+    spec.substructure.leg = jsonf::integer(sub, "leg", 0, source, p + ".substructure");
+    spec.substructure.interfaceHeight = jsonf::number(sub, "interface_height", source, p + ".substructure");
+    if (spec.substructure.leg < 0 || spec.substructure.leg >= static_cast<int>(s.rig.legs.size()))
+      jsonf::fail(source, p + ".substructure.leg", "leg " + std::to_string(spec.substructure.leg) + " does not exist");
+    const double L = s.rig.legs[spec.substructure.leg].length;
+    if (!(spec.substructure.interfaceHeight > 0.0 && spec.substructure.interfaceHeight <= L))
+      jsonf::fail(source, p + ".substructure.interface_height", "must lie on the leg, between 0 and " + std::to_string(L) + " m");
+    if (id.contains("unknowns")) {
+      const json& u = id["unknowns"];
+      jsonf::requireObject(u, source, p + ".unknowns");
+      for (auto it = u.begin(); it != u.end(); ++it) {
+        const std::string up = p + ".unknowns." + it.key();
+        UnknownBounds b{it.key(), jsonf::number(it.value(), "min", source, up), jsonf::number(it.value(), "max", source, up)};
+        if (!(b.min < b.max)) jsonf::fail(source, up, "min must be below max");
+        spec.unknowns.push_back(b);
+      }
+    }
+    const json& band = jsonf::require(id, "band_hz", source, p);
+    if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
+      jsonf::fail(source, p + ".band_hz", "expected [low, high] in Hz");
+    spec.bandLowHz = band[0].get<double>();
+    spec.bandHighHz = band[1].get<double>();
+    if (!(spec.bandLowHz >= 0.0 && spec.bandHighHz > spec.bandLowHz))
+      jsonf::fail(source, p + ".band_hz", "expected 0 <= low < high");
+    spec.samples = jsonf::integer(id, "samples", 4096, source, p);
+    if (spec.samples < 16) jsonf::fail(source, p + ".samples", "at least 16 samples are needed");
+    spec.skipSeconds = jsonf::number(id, "skip_seconds", 0.0, source, p);
+    if (spec.skipSeconds < 0.0) jsonf::fail(source, p + ".skip_seconds", "must not be negative");
+    s.identification = spec;
+  }
+  const json& dyn = jsonf::array(j, "dynamic_tests", source, "");
+  for (size_t i = 0; i < dyn.size(); ++i) {
+    const std::string p = "dynamic_tests[" + std::to_string(i) + "]";
+    DynamicTestSpec t;
+    t.excitation = jsonf::string(dyn[i], "excitation", "", source, p);
+    t.record = jsonf::requiredString(dyn[i], "record", source, p);
+    t.label = jsonf::string(dyn[i], "label", "F" + std::to_string(i + 1), source, p);
+    s.dynamicTests.push_back(t);
+  }
+  return s;
+}
+
+Session readSession(const fs::path& folderOrManifest) {
+  fs::path manifest = folderOrManifest;
+  if (fs::is_directory(manifest)) manifest /= "session.json";
+  if (!fs::exists(manifest)) throw InputError(manifest.string(), "no session manifest here (expected session.json)");
+  const std::string text = readFile(manifest);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(manifest.string(), std::string("not valid JSON: ") + e.what());
+  }
+  Session s = parseSession(j, manifest.string());
+  s.folder = manifest.parent_path();
+  // Every file the manifest names must stay inside the folder.
+  for (size_t i = 0; i < s.impactTests.size(); ++i) s.resolve(s.impactTests[i].record, manifest.string() + ": impact_tests[" + std::to_string(i) + "].record");
+  for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
+    s.resolve(s.dynamicTests[i].record, manifest.string() + ": dynamic_tests[" + std::to_string(i) + "].record");
+    if (!s.dynamicTests[i].excitation.empty())
+      s.resolve(s.dynamicTests[i].excitation, manifest.string() + ": dynamic_tests[" + std::to_string(i) + "].excitation");
+  }
+  if (s.staticTests.springsFile) s.resolve(*s.staticTests.springsFile, manifest.string() + ": static_tests.springs.file");
+  if (s.staticTests.legsFile) s.resolve(*s.staticTests.legsFile, manifest.string() + ": static_tests.legs.file");
+  return s;
+}
+
+void writeSession(const Session& s, const fs::path& folder) {
+  json j = s.raw.is_object() ? s.raw : json::object();
+  j["format"] = kFormat;
+  if (!s.name.empty()) j["name"] = s.name;
+  // The rig is the part SpudLab edits; merge so that unknown rig fields survive.
+  json rig = j.contains("rig") && j["rig"].is_object() ? j["rig"] : json::object();
+  rig.update(rigToJson(s.rig));
+  j["rig"] = rig;
+  fs::create_directories(folder);
+  writeFileAtomically(folder / "session.json", j.dump(2) + "\n");
+}
+
+}  // namespace spud
