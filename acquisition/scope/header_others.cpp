@@ -75,7 +75,7 @@ Layout parseLeCroyHeader(const Prefix& p) {
   Layout L;
   L.format = ScopeFormat::LeCroy;
   const auto l0 = cells(p.lines[0], ',');
-  L.model = l0[0].substr(6);  // after "LECROY"
+  if (lower(l0[0]).rfind("lecroy", 0) == 0) L.model = l0[0].substr(6);  // "LECROYWS4054HD"
   if (l0.size() > 1) L.metadata["Serial"] = l0[1];
   for (std::size_t i = 1; i < p.lines.size(); ++i) {
     const auto c = cells(p.lines[i], ',');
