@@ -7,9 +7,16 @@ target_compile_definitions(spudlab_testsupport INTERFACE
   SPUDLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SPUDLAB_CLI="$<TARGET_FILE:spudlab-cli>")
 
-# Every tests/<area>/[<sub>/]CMakeLists.txt is one area's tests.
+# Every tests/<area>/[<sub>/]CMakeLists.txt is one area's tests (leaf folders only).
+# SPUDLAB_TEST_AREAS (a regex on the folder below tests/, e.g. "^core") limits the build
+# to some areas, for quick work on one of them on a small machine.
+set(SPUDLAB_TEST_AREAS "" CACHE STRING "Regex selecting test folders below tests/ (empty: all)")
 file(GLOB_RECURSE _areas CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
 foreach(_f IN LISTS _areas)
   get_filename_component(_d "${_f}" DIRECTORY)
+  file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_d}")
+  if(SPUDLAB_TEST_AREAS AND NOT _rel MATCHES "${SPUDLAB_TEST_AREAS}")
+    continue()
+  endif()
   add_subdirectory("${_d}")
 endforeach()

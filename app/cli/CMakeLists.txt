@@ -2,6 +2,7 @@
 # and registers itself (see command_registry.h), so areas add commands without
 # editing a shared dispatch table.
 file(GLOB _cmds CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp")
+# Commands reach each other's helpers (session_source.h) through the project root.
 add_library(spudlab_cli_support STATIC command_registry.cpp cli_args.cpp)
 target_link_libraries(spudlab_cli_support PUBLIC spudlab_core)
 target_include_directories(spudlab_cli_support PUBLIC ${PROJECT_SOURCE_DIR})

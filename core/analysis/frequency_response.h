@@ -24,3 +24,23 @@ Eigen::MatrixXcd propagatePsd(const Eigen::MatrixXcd& H, const Eigen::MatrixXcd&
 Eigen::VectorXd forcePattern(const FrameModel& model, const Location& at, Component c = Component::U);
 
 }  // namespace spud
+
+namespace spud {
+
+// Transfer functions by modal superposition for classically damped models (Rayleigh or
+// modal damping: Phi^T C Phi diagonal), H(omega) = (i omega)^d S Phi diag(1/(omega_k^2 -
+// omega^2 + i omega c_k)) Phi^T B. Cheap enough for fine frequency grids; equal to
+// outputTransfer to rounding (tested). Throws Error if C is not classical.
+class ModalTransfer {
+ public:
+  ModalTransfer(const FrameModel& model, const StructuralMatrices& s, const std::vector<OutputSpec>& outputs,
+                const Eigen::MatrixXd& B);
+  Eigen::MatrixXcd at(double omega) const;
+
+ private:
+  Eigen::VectorXd omega2_, c_;
+  Eigen::MatrixXd left_, right_;  // S Phi (outputs x modes), Phi^T B (modes x inputs)
+  std::vector<int> derivative_;
+};
+
+}  // namespace spud

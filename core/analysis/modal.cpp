@@ -58,7 +58,16 @@ ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
 }
 
 ModalResult modalAnalysis(const FrameModel& model) {
-  return modalAnalysis(model.K(), model.M(), [&](int i) { return model.dofLabel(i); });
+  const auto label = [&](int i) { return model.dofLabel(i); };
+  try {
+    return modalAnalysis(model.K(), model.M(), label);
+  } catch (const NumericalError&) {
+    // Tell a mechanism (singular without the P-delta terms) from buckling (the axial
+    // load alone makes K indefinite): both fail above, for different reasons.
+    if (model.Kg().cwiseAbs().maxCoeff() == 0.0) throw;
+    modalAnalysis(model.K() - model.Kg(), model.M(), label);  // throws the mechanism message
+    throw;
+  }
 }
 
 }  // namespace spud

@@ -256,8 +256,10 @@ class FrameModelBuilder {
     const int n = static_cast<int>(m_.dofLabels_.size());
     m_.M_ = Eigen::MatrixXd::Zero(n, n);
     m_.K_ = Eigen::MatrixXd::Zero(n, n);
+    m_.Kg_ = Eigen::MatrixXd::Zero(n, n);
     for (const FrameElement& e : m_.elements_) {
       const Matrix6d ke = elementStiffnessGlobal(m_, e), me = elementMassGlobal(m_, e);
+      const Matrix6d kg = elementGeometricStiffnessGlobal(m_, e);
       const FrameNode& a = m_.nodes_[e.node1];
       const FrameNode& b = m_.nodes_[e.node2];
       const DofExpr* ex[6] = {&a.dof[0], &a.dof[1], &a.dof[2], &b.dof[0], &b.dof[1], &b.dof[2]};
@@ -265,6 +267,7 @@ class FrameModelBuilder {
         for (int c = 0; c < 6; ++c) {
           addOuter(m_.K_, *ex[r], *ex[c], ke(r, c));
           addOuter(m_.M_, *ex[r], *ex[c], me(r, c));
+          addOuter(m_.Kg_, *ex[r], *ex[c], kg(r, c));
         }
     }
     for (const FrameSpring& s : m_.springs_) {
@@ -280,6 +283,7 @@ class FrameModelBuilder {
     // Symmetrise exactly (assembly sums in different orders).
     m_.K_ = 0.5 * (m_.K_ + m_.K_.transpose()).eval();
     m_.M_ = 0.5 * (m_.M_ + m_.M_.transpose()).eval();
+    m_.Kg_ = 0.5 * (m_.Kg_ + m_.Kg_.transpose()).eval();
   }
 
   const RigSpec& rig_;
@@ -311,6 +315,13 @@ Matrix6d elementStiffnessGlobal(const FrameModel& m, const FrameElement& e) {
   if (e.axialCompression != 0.0) k += localGeometricStiffness(-e.axialCompression, L);
   const Matrix6d t = rotationToLocal(phi);
   return t.transpose() * k * t;
+}
+
+Matrix6d elementGeometricStiffnessGlobal(const FrameModel& m, const FrameElement& e) {
+  double phi = 0.0;
+  const double L = elementGeometry(m, e, &phi);
+  const Matrix6d t = rotationToLocal(phi);
+  return t.transpose() * localGeometricStiffness(-e.axialCompression, L) * t;
 }
 
 Matrix6d elementMassGlobal(const FrameModel& m, const FrameElement& e) {

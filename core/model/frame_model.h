@@ -60,6 +60,8 @@ class FrameModel {
   int dofCount() const { return static_cast<int>(M_.rows()); }
   const Eigen::MatrixXd& M() const { return M_; }
   const Eigen::MatrixXd& K() const { return K_; }
+  // The P-delta part of K (zero without geometric stiffness): K = K_elastic + Kg.
+  const Eigen::MatrixXd& Kg() const { return Kg_; }
   const RigSpec& rig() const { return rig_; }
   const std::vector<FrameNode>& nodes() const { return nodes_; }
   const std::vector<FrameElement>& elements() const { return elements_; }
@@ -84,7 +86,7 @@ class FrameModel {
   std::vector<FramePointMass> masses_;
   std::vector<std::string> dofLabels_;
   int hullNode_ = -1;
-  Eigen::MatrixXd M_, K_;
+  Eigen::MatrixXd M_, K_, Kg_;
 };
 
 // Builds the model. `stations` are locations that must be nodes (sensors, interface,
@@ -96,6 +98,7 @@ double elementLength(const FrameModel& m, const FrameElement& e);
 
 // Element matrices in global axes (6x6) for the element's current data.
 Eigen::Matrix<double, 6, 6> elementStiffnessGlobal(const FrameModel& m, const FrameElement& e);
+Eigen::Matrix<double, 6, 6> elementGeometricStiffnessGlobal(const FrameModel& m, const FrameElement& e);
 Eigen::Matrix<double, 6, 6> elementMassGlobal(const FrameModel& m, const FrameElement& e);
 
 // Adds s * a b^T (a, b DOF expressions) into the square matrix `target`.

@@ -1,0 +1,119 @@
+// Issue 2, check 7: bad rig input gives an error naming the field, never a crash or NaN.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/analysis/modal.h"
+#include "core/model/builtin_rigs.h"
+#include "core/model/frame_model.h"
+#include "core/session/session.h"
+#include "core/util/error.h"
+#include "support/expect_close.h"
+
+using namespace spud;
+using nlohmann::json;
+
+std::string readFileForTest(const std::string& p);
+
+namespace {
+
+json defaultManifest() { return json::parse(readFileForTest(test::resourcePath("sessions/default/session.json"))); }
+
+// The message of the InputError that parsing `j` throws ("" if none).
+std::string parseError(const json& j) {
+  try {
+    parseSession(j, "session.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string readFileForTest(const std::string& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(RigInput, BundledDefaultSessionParses) {
+  const Session s = parseSession(defaultManifest(), "session.json");
+  EXPECT_EQ(s.rig.legs.size(), 2u);
+  EXPECT_EQ(s.channels.size(), 7u);
+  ASSERT_TRUE(s.identification.has_value());
+  EXPECT_DOUBLE_EQ(s.identification->substructure.interfaceHeight, 0.428);
+  EXPECT_FALSE(s.rig.legs[0].support.kx.has_value());  // null = restrained
+  EXPECT_DOUBLE_EQ(*s.rig.legs[1].support.kr, 1158.0);
+}
+
+TEST(RigInput, NegativeLengthIsNamed) {
+  json j = defaultManifest();
+  j["rig"]["legs"][1]["length"] = -0.571;
+  EXPECT_EQ(parseError(j), "session.json: rig.legs[1].length: leg length must be a positive finite number, got -0.571");
+}
+
+TEST(RigInput, MissingFieldIsNamed) {
+  json j = defaultManifest();
+  j["rig"]["legs"][0].erase("E");
+  EXPECT_EQ(parseError(j), "session.json: rig.legs[0].E: required field is missing");
+}
+
+TEST(RigInput, WrongTypeIsNamed) {
+  json j = defaultManifest();
+  j["rig"]["hull"]["mass"] = "8.4 kg";
+  EXPECT_EQ(parseError(j), "session.json: rig.hull.mass: expected a number, got a string");
+}
+
+TEST(RigInput, SensorAboveTheLegIsNamed) {
+  json j = defaultManifest();
+  j["channels"][2]["at"]["height"] = 0.7;
+  EXPECT_EQ(parseError(j), "session.json: channels[2].at: height 0.7 m is not on leg 0 (0 to 0.571 m above its pivot)");
+}
+
+TEST(RigInput, UnknownFormatVersionIsRefused) {
+  json j = defaultManifest();
+  j["format"] = "spudlab-session/2";
+  EXPECT_EQ(parseError(j), "session.json: format: unsupported session format 'spudlab-session/2' (this SpudLab reads spudlab-session/1)");
+}
+
+TEST(RigInput, FreeStructureIsAMechanismNotANaN) {
+  RigSpec r = labRig1to210();
+  for (LegSpec& l : r.legs) l.support = {0.0, 0.0, 0.0, "free"};
+  try {
+    modalAnalysis(buildFrameModel(r));
+    FAIL() << "a free structure must be refused";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("mechanism"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rig.legs[].support"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RigInput, BucklingAxialLoadIsReported) {
+  RigSpec r = labRig1to210();
+  for (LegSpec& l : r.legs) l.support.kr = 0.0;  // pinned bases: low buckling load
+  r.hull.mass = 1e4;                              // 98 kN on tubes that buckle at a few hundred N
+  EXPECT_THROW(modalAnalysis(buildFrameModel(r)), NumericalError);
+}
+
+TEST(RigInput, PathsLeavingTheSessionFolderAreRefused) {
+  Session s;
+  s.folder = "/tmp/session";
+  EXPECT_THROW(s.resolve("../etc/passwd", "dynamic_tests[0].record"), InputError);
+  EXPECT_THROW(s.resolve("/etc/passwd", "dynamic_tests[0].record"), InputError);
+  EXPECT_EQ(s.resolve("dynamic/F01.csv", "x"), std::filesystem::path("/tmp/session/dynamic/F01.csv"));
+}
+
+TEST(RigInput, WriteThenReadKeepsTheRigAndUnknownFields) {
+  Session s = parseSession(defaultManifest(), "session.json");
+  s.raw["written_by_another_tool"] = {{"x", 1}};
+  s.rig.legs[0].support.kr = 600.0;
+  const auto dir = std::filesystem::temp_directory_path() / "spudlab_rig_roundtrip";
+  std::filesystem::remove_all(dir);
+  writeSession(s, dir);
+  const Session back = readSession(dir);
+  EXPECT_DOUBLE_EQ(*back.rig.legs[0].support.kr, 600.0);
+  EXPECT_EQ(back.raw["written_by_another_tool"]["x"], 1);
+  EXPECT_EQ(back.channels.size(), s.channels.size());
+  std::filesystem::remove_all(dir);
+}
