@@ -1,4 +1,5 @@
 spudlab_test(acquisition_scope_test
   SOURCES realdata_import_test.cpp plain_and_quirks_test.cpp bad_input_test.cpp round_trip_test.cpp
+          channel_map_test.cpp
   LIBS spudlab_acquisition spudlab_core
   LABELS acquisition)
