@@ -1,4 +1,4 @@
-# Google Benchmark suite (Release builds). Each bench_*.cpp is one area's benchmarks.
+# Google Benchmark suite (run on Release builds). Each bench_*.cpp is one area's benchmarks.
 file(GLOB _benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
 if(_benches)
   add_executable(spudlab-bench ${_benches})

@@ -1,0 +1,76 @@
+// Inner loop of identification (issue 2 speed section): substructure forward analyses of
+// the 1:210 lower leg (0.02 m elements) below the 0.428 m interface.
+//   BM_SubstructureNewmark   time domain, 4096 samples at 0.5 ms (eq. 2.15, dense Newmark)
+//   BM_SubstructureFrequency frequency domain, 200-500 Hz at 0.122 Hz (2458 lines, eq. 2.31)
+// Flop counts as implemented are reported as counters (see bench/README.md).
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "core/analysis/frequency_response.h"
+#include "core/analysis/newmark.h"
+#include "core/analysis/substructure.h"
+#include "core/dsp/random_signal.h"
+#include "core/model/builtin_rigs.h"
+
+using namespace spud;
+
+namespace {
+
+struct LowerLeg {
+  Session session = builtinSession("lab-1to210");
+  std::vector<Location> stations;
+  FrameModel model;
+  StructuralMatrices s;
+  Substructure sub;
+  std::vector<OutputSpec> outs;
+  LowerLeg()
+      : stations{Location::onLeg(0, 0.143), Location::onLeg(0, 0.286), Location::onLeg(0, 0.428)},
+        model(buildFrameModel(session.rig, stations)),
+        s(structuralMatrices(model)),
+        sub(Substructure::onLeg(model, s, 0, 0.0, 0.428)) {
+    outs = {outputForQuantity("acceleration_x", Location::onLeg(0, 0.143), "CH6"),
+            outputForQuantity("acceleration_x", Location::onLeg(0, 0.286), "CH5")};
+  }
+};
+
+const LowerLeg& leg() {
+  static const LowerLeg l;
+  return l;
+}
+
+void BM_SubstructureNewmark(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  const Eigen::Index n = 4096;
+  Eigen::MatrixXd aj(l.sub.nj(), n);
+  for (Eigen::Index i = 0; i < aj.rows(); ++i) aj.row(i) = dsp::bandLimitedNoise(n, 2000.0, 0.0, 1000.0, 10 + i).transpose();
+  for (auto _ : state) {
+    SubstructureRun run = runSubstructure(l.sub, aj, 0.0005);
+    benchmark::DoNotOptimize(run.internal.a.data());
+  }
+  const double nr = static_cast<double>(l.sub.nr());
+  // Per step: three dense n_r x n_r products (M, C on the Newmark history; the LLT
+  // solve's two triangular sweeps) ~ 4 n_r^2 multiply-adds, plus the coupling terms.
+  state.counters["n_r"] = nr;
+  state.counters["flops_per_run"] = 2.0 * (4 * nr * nr + 3 * nr * l.sub.nj()) * n;
+}
+BENCHMARK(BM_SubstructureNewmark)->Unit(benchmark::kMicrosecond);
+
+void BM_SubstructureFrequency(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  const double df = 2000.0 / 16384.0;
+  const int lines = static_cast<int>((500.0 - 200.0) / df) + 1;
+  for (auto _ : state) {
+    for (int k = 0; k < lines; ++k) {
+      const double w = 2 * std::numbers::pi * (200.0 + k * df);
+      Eigen::MatrixXcd T = substructureTransfer(l.model, l.sub, l.outs, w);
+      benchmark::DoNotOptimize(T.data());
+    }
+  }
+  const double nr = static_cast<double>(l.sub.nr());
+  state.counters["lines"] = lines;
+  state.counters["flops_per_run"] = lines * 8.0 * (2.0 / 3.0 * nr * nr * nr);  // complex LU per line
+}
+BENCHMARK(BM_SubstructureFrequency)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
