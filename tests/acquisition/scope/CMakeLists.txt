@@ -3,3 +3,8 @@ spudlab_test(acquisition_scope_test
           channel_map_test.cpp
   LIBS spudlab_acquisition spudlab_core
   LABELS acquisition)
+spudlab_test(acquisition_scope_cli_test
+  SOURCES scope_cli_test.cpp
+  LIBS spudlab_acquisition spudlab_core nlohmann_json::nlohmann_json
+  LABELS acquisition cli)
+add_dependencies(acquisition_scope_cli_test spudlab-cli)
