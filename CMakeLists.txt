@@ -17,7 +17,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BUILD_TESTING "Build the test suite" ON)
-option(SPUDLAB_BUILD_GUI "Build the Qt desktop application" ON)
 option(SPUDLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
 set(SPUDLAB_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
 
