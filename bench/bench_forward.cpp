@@ -74,3 +74,26 @@ void BM_SubstructureFrequency(benchmark::State& state) {
 BENCHMARK(BM_SubstructureFrequency)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+#include "core/analysis/modal_substructure.h"
+
+namespace {
+
+void BM_SubstructureModalNewmark(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  const Eigen::Index n = 4096;
+  Eigen::MatrixXd aj(l.sub.nj(), n);
+  for (Eigen::Index i = 0; i < aj.rows(); ++i) aj.row(i) = dsp::bandLimitedNoise(n, 2000.0, 0.0, 1000.0, 10 + i).transpose();
+  const ModalSubstructure fast(l.model, l.sub, l.outs, l.session.rig.damping.alpha, l.session.rig.damping.beta);
+  for (auto _ : state) {
+    Eigen::MatrixXd y = fast.run(aj, 0.0005);
+    benchmark::DoNotOptimize(y.data());
+  }
+  const double nm = static_cast<double>(fast.modeCount()), nj = static_cast<double>(l.sub.nj());
+  // Modal forces 3 x (modes x n_j) MACs, ~14 flops of recursion per mode, outputs.
+  state.counters["modes"] = nm;
+  state.counters["flops_per_run"] = (2.0 * 3 * nm * nj + 14.0 * nm + 2.0 * l.outs.size() * (nm + nj)) * n;
+}
+BENCHMARK(BM_SubstructureModalNewmark)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

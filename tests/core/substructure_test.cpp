@@ -128,3 +128,23 @@ TEST(Substructure, InterfaceOfThePrototypeTopHalfIncludesTheHullConnection) {
   EXPECT_EQ(s2.nj(), 3);              // node 6
   EXPECT_EQ(s2.nr(), 3 + 4 * 3);      // spudcan node on its springs + nodes 2-5
 }
+
+#include "core/analysis/modal_substructure.h"
+
+TEST(Substructure, ModalFastPathEqualsDenseNewmarkForRayleighDamping) {
+  const RigSpec rig = labRig1to210();
+  const std::vector<Location> st = {Location::onLeg(0, 0.143), Location::onLeg(0, 0.286), Location::onLeg(0, 0.428)};
+  const FrameModel model = buildFrameModel(rig, st);
+  const StructuralMatrices s = structuralMatrices(model);
+  const Substructure sub = Substructure::onLeg(model, s, 0, 0.0, 0.428);
+  const std::vector<OutputSpec> outs = {outputForQuantity("acceleration_x", st[0], "CH6"),
+                                        outputForQuantity("acceleration_x", st[1], "CH5"),
+                                        outputForQuantity("angular_velocity", st[2], "CH4"),
+                                        outputForQuantity("angular_velocity", Location::onLeg(0, 0.0), "pivot")};
+  Eigen::MatrixXd aj(sub.nj(), 4096);
+  for (Eigen::Index i = 0; i < aj.rows(); ++i) aj.row(i) = dsp::bandLimitedNoise(4096, 2000.0, 0.0, 1000.0, 20 + i).transpose();
+  const Eigen::MatrixXd dense = evaluateOutputs(model, sub, outs, runSubstructure(sub, aj, 0.0005));
+  const ModalSubstructure fast(model, sub, outs, rig.damping.alpha, rig.damping.beta);
+  const Eigen::MatrixXd modal = fast.run(aj, 0.0005);
+  for (Eigen::Index i = 0; i < dense.rows(); ++i) EXPECT_LT(rmsRelDiff(modal.row(i), dense.row(i)), 1e-8) << outs[i].label;
+}
