@@ -36,21 +36,20 @@ Eigen::MatrixXd ModalSubstructure::run(const Eigen::MatrixXd& aj, double dt) con
   const double a0 = 4.0 / (dt * dt), a1 = 2.0 / dt, a2 = 4.0 / dt, a6 = dt / 2.0, a7 = dt / 2.0;
   const Eigen::ArrayXd keff = omega2_ + a0 + a1 * damping_;
   Eigen::MatrixXd Q(nm, steps), Qd(nm, steps), Qdd(nm, steps);
-  Eigen::ArrayXd q = Eigen::ArrayXd::Zero(nm), qd = Eigen::ArrayXd::Zero(nm), qdd = F.col(0).array();
-  Q.col(0) = q.matrix();
-  Qd.col(0) = qd.matrix();
-  Qdd.col(0) = qdd.matrix();
+  Q.col(0).setZero();
+  Qd.col(0).setZero();
+  Qdd.col(0) = F.col(0);  // equilibrium at rest
+  // Plain loops over contiguous columns: no temporaries inside the time loop.
   for (Eigen::Index k = 0; k + 1 < steps; ++k) {
-    // a3 = 1, a4 = 1, a5 = 0 for average acceleration.
-    const Eigen::ArrayXd p = F.col(k + 1).array() + (a0 * q + a2 * qd + qdd) + damping_ * (a1 * q + qd);
-    const Eigen::ArrayXd qn = p / keff;
-    const Eigen::ArrayXd qddn = a0 * (qn - q) - a2 * qd - qdd;
-    qd = qd + a6 * qdd + a7 * qddn;
-    q = qn;
-    qdd = qddn;
-    Q.col(k + 1) = q.matrix();
-    Qd.col(k + 1) = qd.matrix();
-    Qdd.col(k + 1) = qdd.matrix();
+    const double *q = Q.col(k).data(), *qd = Qd.col(k).data(), *qdd = Qdd.col(k).data(), *f = F.col(k + 1).data();
+    double *qn = Q.col(k + 1).data(), *qdn = Qd.col(k + 1).data(), *qddn = Qdd.col(k + 1).data();
+    for (Eigen::Index m = 0; m < nm; ++m) {
+      // a3 = 1, a4 = 1, a5 = 0 for average acceleration.
+      const double p = f[m] + (a0 * q[m] + a2 * qd[m] + qdd[m]) + damping_[m] * (a1 * q[m] + qd[m]);
+      qn[m] = p / keff[m];
+      qddn[m] = a0 * (qn[m] - q[m]) - a2 * qd[m] - qdd[m];
+      qdn[m] = qd[m] + a6 * qdd[m] + a7 * qddn[m];
+    }
   }
   Eigen::MatrixXd y(outModal_.rows(), steps);
   for (Eigen::Index i = 0; i < y.rows(); ++i) {
