@@ -47,9 +47,10 @@ CrestLimitSummary limitCrestFactor(Eigen::VectorXd& core, const Eigen::VectorXd&
   CrestLimitSummary s;
   drive = render(core);
   s.initialCrest = s.crest = crestFactor(drive);
-  // Clipping a little below the limit makes the repaired signal land under it in fewer
-  // passes (repair lets the clipped peaks grow back partly); the margin widens while the
-  // passes stall and is reset never, so the sequence is deterministic.
+  // Repair lets clipped peaks grow back partly, so clipping exactly at the limit can
+  // stall just above it. Whenever a pass gains less than 0.1 % of the limit, the clip
+  // level is lowered by 1 % (down to 70 %); the schedule depends only on the signal, so
+  // the result stays deterministic.
   double margin = 1.0;
   double previous = s.crest;
   while (s.crest > opt.limit && s.iterations < opt.maxIterations) {

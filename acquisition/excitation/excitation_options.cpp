@@ -8,9 +8,16 @@
 namespace spud::acq {
 namespace {
 
+// Numbers as a technician reads them: 4 significant digits ("0.2971"), but whole
+// numbers of Hz or samples never in exponent form ("48000", "2000.5").
 std::string num(double v) {
   std::ostringstream s;
-  s.precision(6);
+  if (std::abs(v) >= 1000.0 && std::abs(v) < 1e9) {
+    s.setf(std::ios::fixed);
+    s.precision(v == std::round(v) ? 0 : 1);
+  } else {
+    s.precision(4);
+  }
   s << v;
   return s.str();
 }
@@ -159,6 +166,11 @@ void validate(const ExcitationOptions& o) {
                           " samples, more than the " + std::to_string(kMaxTotalSamples) + " allowed");
   if (o.count < 1 || o.count > kMaxCount)
     refuse("count", "count " + std::to_string(o.count) + " must be between 1 and " + std::to_string(kMaxCount));
+  // A set is generated in memory before the first file is written (so that a refusal
+  // never leaves half a set on disk).
+  if (static_cast<Eigen::Index>(o.count) * (recordSamples(o) + tailSamples(o)) > kMaxSetSamples)
+    refuse("count", std::to_string(o.count) + " files of " + std::to_string(recordSamples(o) + tailSamples(o)) +
+                        " samples exceed the " + std::to_string(kMaxSetSamples) + " samples one set may hold");
 
   // Level and crest factor: the -1 dBFS ceiling.
   if (!std::isfinite(o.crestLimit) || o.crestLimit < kMinCrestLimit || o.crestLimit > kMaxCrestLimit)
@@ -177,9 +189,11 @@ void validate(const ExcitationOptions& o) {
   if (o.rmsFs && usesCrestLimiter(o.type) && *o.rmsFs * o.crestLimit > kPeakCeilingFs)
     refuse("rms", "RMS level " + num(*o.rmsFs) + " FS with crest-factor limit " + num(o.crestLimit) +
                       " allows peaks of " + num(*o.rmsFs * o.crestLimit) + " FS, above the -1 dBFS ceiling (" +
-                      num(kPeakCeilingFs) + " FS); lower the RMS to at most " +
-                      num(kPeakCeilingFs / o.crestLimit) + " FS or the crest limit to at most " +
-                      num(std::max(kMinCrestLimit, kPeakCeilingFs / *o.rmsFs)));
+                      num(kPeakCeilingFs) + " FS); lower the RMS to at most " + num(kPeakCeilingFs / o.crestLimit) +
+                      " FS" +
+                      (kPeakCeilingFs / *o.rmsFs >= kMinCrestLimit
+                           ? " or the crest limit to at most " + num(kPeakCeilingFs / *o.rmsFs)
+                           : std::string()));
   for (const auto& [field, v] : {std::pair{"volts_per_fs", o.voltsPerFs}, std::pair{"newtons_per_volt", o.newtonsPerVolt}})
     if (v && (!std::isfinite(*v) || !(*v > 0.0))) refuse(field, std::string(field) + " " + num(*v) + " must be > 0");
 }

@@ -72,7 +72,8 @@ struct ExcitationOptions {
 // Limits enforced by validate().
 inline constexpr double kMinSampleRateHz = 1000.0;
 inline constexpr double kMaxSampleRateHz = 192000.0;
-inline constexpr Eigen::Index kMaxTotalSamples = 20'000'000;
+inline constexpr Eigen::Index kMaxTotalSamples = 20'000'000;  // per file
+inline constexpr Eigen::Index kMaxSetSamples = 100'000'000;   // all files of a set
 inline constexpr double kMinCrestLimit = 1.5;
 inline constexpr double kMaxCrestLimit = 10.0;
 inline constexpr double kMinRampSeconds = 0.001;

@@ -95,12 +95,15 @@ std::vector<ExcitationFile> writeExcitationSet(const ExcitationOptions& o, const
         if (std::filesystem::exists(p))
           throw InputError(p.string(), "the file already exists; use --force to overwrite it (nothing was written)");
   }
+  // Generate every member first: a refusal that depends on the seed (a multisine that
+  // cannot meet the crest limit) then leaves nothing half-written.
+  for (int i = 0; i < o.count; ++i)
+    files[static_cast<size_t>(i)].excitation = generateExcitation(o, o.seed + static_cast<std::uint64_t>(i));
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw Error("cannot create the folder " + folder.string() + ": " + ec.message());
   for (int i = 0; i < o.count; ++i) {
     auto& f = files[static_cast<size_t>(i)];
-    f.excitation = generateExcitation(o, o.seed + static_cast<std::uint64_t>(i));
     writeWav(f.wav, f.excitation.samples, static_cast<int>(o.sampleRateHz), o.format, overwrite);
     writeFileAtomically(f.sidecar, excitationSidecar(o, f.excitation, f.wav.filename().string()).dump(2) + "\n");
   }

@@ -28,9 +28,10 @@ std::string excitationFileName(const std::string& prefix, int index, int count);
 nlohmann::json excitationSidecar(const ExcitationOptions& o, const Excitation& ex, const std::string& wavName);
 
 // Generates and writes the whole set into `folder` (created if missing). Before anything
-// is written, every target name is checked: an existing .wav or .json refuses the set
-// (spud::InputError naming the file) unless `overwrite`. Each file is written atomically
-// (see writeWav); the sidecar follows its .wav.
+// is written, every target name is checked (an existing .wav or .json refuses the set,
+// spud::InputError naming the file, unless `overwrite`) and every member is generated
+// (so a refusal leaves the folder untouched). Each file is written atomically (see
+// writeWav); the sidecar follows its .wav.
 std::vector<ExcitationFile> writeExcitationSet(const ExcitationOptions& o, const std::filesystem::path& folder,
                                                const std::string& prefix = "force", bool overwrite = false);
 

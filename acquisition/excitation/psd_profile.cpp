@@ -18,6 +18,13 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
 bool parseDouble(const std::string& s, double& out) {
   const std::string t = trim(s);
   if (t.empty()) return false;
@@ -57,13 +64,13 @@ PsdProfile::PsdProfile(std::vector<PsdBreakpoint> points, PsdUnit unit, const st
     std::ostringstream where;
     where << field << " breakpoint " << i + 1;
     if (!(p.frequencyHz > 0.0) || !std::isfinite(p.frequencyHz))
-      throw InputError(where.str(), "frequency must be > 0 Hz (log-log interpolation), got " + std::to_string(p.frequencyHz));
+      throw InputError(where.str(), "frequency must be > 0 Hz (log-log interpolation), got " + num(p.frequencyHz));
     if (!(p.level > 0.0) || !std::isfinite(p.level))
       throw InputError(where.str(), "level must be > 0 " + psdUnitName(unit) + " (log-log interpolation), got " +
-                                        std::to_string(p.level));
+                                        num(p.level));
     if (i > 0 && !(p.frequencyHz > points_[i - 1].frequencyHz))
-      throw InputError(where.str(), "frequencies must increase strictly (" + std::to_string(p.frequencyHz) +
-                                        " Hz follows " + std::to_string(points_[i - 1].frequencyHz) + " Hz)");
+      throw InputError(where.str(), "frequencies must increase strictly (" + num(p.frequencyHz) +
+                                        " Hz follows " + num(points_[i - 1].frequencyHz) + " Hz)");
   }
 }
 

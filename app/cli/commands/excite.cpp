@@ -5,12 +5,14 @@
 #include <cerrno>
 #include <cstdlib>
 #include <iomanip>
+#include <map>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "acquisition/excitation/excitation_set.h"
 #include "app/cli/command_registry.h"
+#include "core/util/error.h"
 
 namespace {
 
@@ -67,12 +69,35 @@ acq::ExcitationOptions optionsFrom(const CliArgs& a) {
   return o;
 }
 
+// The library names the option field ("crest_limit"); the technician typed "--crest".
+[[noreturn]] void rethrowWithOptionName(const spud::InputError& e, bool durationGiven) {
+  static const std::map<std::string, std::string> names = {
+      {"type", "--type"},       {"band", "--band"},       {"rate", "--rate"},
+      {"samples", "--samples"}, {"tail", "--tail"},       {"periods", "--periods"},
+      {"on_fraction", "--on"},  {"sweep", "--sweep"},     {"profile", "--profile"},
+      {"seed", "--seed"},       {"count", "--count"},     {"rms", "--rms"},
+      {"peak", "--peak"},       {"crest_limit", "--crest"}, {"ramp", "--ramp"},
+      {"format", "--format"},   {"volts_per_fs", "--volts-per-fs"}, {"newtons_per_volt", "--newtons-per-volt"},
+      {"name", "--name"}};
+  const auto it = names.find(e.where());
+  if (it == names.end()) throw e;
+  const std::string option = (e.where() == "samples" && durationGiven) ? "--duration" : it->second;
+  const std::string what = e.what();
+  throw spud::InputError(option, what.substr(std::min(what.size(), e.where().size() + 2)));
+}
+
 int runExcite(const CliArgs& a, std::ostream& out, std::ostream&) {
   if (!a.positionals().empty()) throw UsageError{"unexpected argument '" + a.positionals().front() + "'"};
   const auto dir = a.option("out");
   if (!dir) throw UsageError{"--out DIR is required (the folder for the .wav and .json files)"};
-  const acq::ExcitationOptions o = optionsFrom(a);
-  const auto files = acq::writeExcitationSet(o, *dir, a.option("name", "force"), a.flag("force"));
+  std::vector<acq::ExcitationFile> files;
+  acq::ExcitationOptions o;
+  try {
+    o = optionsFrom(a);
+    files = acq::writeExcitationSet(o, *dir, a.option("name", "force"), a.flag("force"));
+  } catch (const spud::InputError& e) {
+    rethrowWithOptionName(e, a.option("duration").has_value());
+  }
 
   if (a.flag("json")) {
     nlohmann::json list = nlohmann::json::array();

@@ -86,7 +86,10 @@ TEST(ExcitationRefusals, PeakThatWouldClip) {
 TEST(ExcitationRefusals, RmsTheCrestLimitCannotKeepBelowTheCeiling) {
   auto o = base();
   o.rmsFs = 0.35;  // 3 x 0.35 = 1.05 FS
-  EXPECT_TRUE(refuses([&] { validate(o); }, "rms", "lower the RMS to at most 0.297"));
+  EXPECT_TRUE(refuses([&] { validate(o); }, "rms", "lower the RMS to at most 0.2971 FS or the crest limit to at most 2.546"));
+  o.rmsFs = 0.7;  // no crest limit >= 1.5 helps
+  EXPECT_TRUE(refuses([&] { validate(o); }, "rms", "at most 0.2971 FS"));
+  o.rmsFs = 0.35;
   o.crestLimit = 2.5;  // 2.5 x 0.35 = 0.875 FS < 0.891
   EXPECT_NO_THROW(validate(o));
   o.rmsFs = 0.2;
@@ -171,6 +174,10 @@ TEST(ExcitationRefusals, CountsLengthsAndScalings) {
   auto o = base();
   o.count = 0;
   EXPECT_TRUE(refuses([&] { validate(o); }, "count", "between 1 and 999"));
+  o = base();
+  o.count = 999;
+  o.samples = 40000;  // 999 x 120000 samples
+  EXPECT_TRUE(refuses([&] { validate(o); }, "count", "samples one set may hold"));
   o = base();
   o.tailSamples = -1;
   EXPECT_TRUE(refuses([&] { validate(o); }, "tail", ">= 0"));

@@ -6,6 +6,7 @@
 
 #include <sndfile.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -136,6 +137,17 @@ TEST(WavFile, NeverOverwritesUnlessForced) {
   EXPECT_EQ(files[1].excitation.seed, 101u);
 }
 
+TEST(WavFile, ARefusedSetWritesNothing) {
+  TempDir dir("refusedset");
+  ExcitationOptions o = small(SampleFormat::Pcm24);
+  o.type = SignalType::Multisine;
+  o.samples = 2000;
+  o.band = Band{199.5, 201.5};  // two tones: crest factor 2 at best
+  o.crestLimit = 1.6;
+  EXPECT_THROW(writeExcitationSet(o, dir.path / "set", "force"), spud::InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "set"));
+}
+
 TEST(WavFile, WriterRefusesSamplesAboveTheCeiling) {
   TempDir dir("ceiling");
   Eigen::VectorXd x = Eigen::VectorXd::Zero(100);
@@ -171,6 +183,40 @@ TEST(WavReport, ReadsBackWhatTheSidecarRecords) {
   ASSERT_GT(p.psd.size(), 0);
   const double df = p.frequency[1] - p.frequency[0];
   EXPECT_NEAR(std::sqrt(p.psd.sum() * df), s.rms, 0.1 * s.rms);
+}
+
+TEST(WavReport, ReportsEachChannelOfAnyWav) {
+  // A stereo 16-bit file written by libsndfile itself: channel 1 a half-scale sine,
+  // channel 2 silent except one quarter-scale sample.
+  TempDir dir("stereo");
+  const auto path = dir.path / "stereo.wav";
+  SF_INFO info{};
+  info.samplerate = 48000;
+  info.channels = 2;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  SNDFILE* sf = sf_open(path.c_str(), SFM_WRITE, &info);
+  ASSERT_NE(sf, nullptr);
+  std::vector<short> frames(2 * 4800, 0);
+  for (int i = 0; i < 4800; ++i) frames[2 * i] = static_cast<short>(std::lround(16384.0 * std::sin(2.0 * M_PI * 1000.0 * i / 48000.0)));
+  frames[2 * 100 + 1] = 8192;
+  sf_writef_short(sf, frames.data(), 4800);
+  sf_close(sf);
+  const WavReport r = analyzeWav(path);
+  EXPECT_EQ(r.channels, 2);
+  EXPECT_EQ(r.frames, 4800);
+  EXPECT_EQ(r.sampleFormat, "pcm16");
+  EXPECT_NEAR(r.durationSeconds(), 0.1, 1e-12);
+  ASSERT_EQ(r.channel.size(), 2u);
+  EXPECT_NEAR(r.channel[0].stats.peak, 0.5, 1e-4);
+  EXPECT_NEAR(r.channel[0].stats.crestFactor, std::sqrt(2.0), 1e-3);
+  EXPECT_EQ(r.channel[1].stats.peak, 0.25);
+  EXPECT_EQ(r.channel[1].stats.activeBegin, 100);
+  EXPECT_EQ(r.channel[1].stats.activeEnd, 101);
+  // The PSD peaks at 1 kHz.
+  const auto& p = r.channel[0].psd;
+  Eigen::Index k = 0;
+  p.psd.maxCoeff(&k);
+  EXPECT_NEAR(p.frequency[k], 1000.0, p.frequency[1]);
 }
 
 TEST(WavReport, RefusesWhatIsNotASoundFile) {
