@@ -15,7 +15,10 @@ function(spudlab_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} spudlab_testsupport GTest::gtest_main)
   include(GoogleTest)
+  # Lists must reach set_tests_properties as one argument each: escape their ';'.
+  string(REPLACE ";" "\\;" _labels "${T_LABELS}")
+  string(REPLACE ";" "\\;" _env "${T_ENV}")
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${T_ENV}")
+    PROPERTIES LABELS "${_labels}" ENVIRONMENT "${_env}")
 endfunction()

@@ -24,7 +24,7 @@ Eigen::VectorXd repairSpectrum(const Eigen::VectorXd& core, const Eigen::VectorX
   if (target.size() != n / 2 + 1)
     throw Error("crest limiter: a spectrum target of " + std::to_string(target.size()) +
                 " lines does not fit a core of " + std::to_string(n) + " samples");
-  Eigen::VectorXcd X = dsp::rfft(core);
+  Eigen::VectorXcd X = dsp::rfft(core, core.size(), /*portable=*/true);
   for (Eigen::Index k = 0; k < X.size(); ++k) {
     if (target[k] == 0.0) {
       X[k] = 0.0;
@@ -39,7 +39,7 @@ Eigen::VectorXd repairSpectrum(const Eigen::VectorXd& core, const Eigen::VectorX
       X[k] = a > 0.0 ? X[k] * (target[k] / a) : std::complex<double>(target[k], 0.0);
     }
   }
-  return dsp::irfft(X, n);
+  return dsp::irfft(X, n, /*portable=*/true);
 }
 
 CrestLimitSummary limitCrestFactor(Eigen::VectorXd& core, const Eigen::VectorXd& target, const DriveRenderer& render,

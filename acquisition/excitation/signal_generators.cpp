@@ -21,7 +21,7 @@ bool inBand(Eigen::Index k, double df, const Band& b) {
 SpectralCore randomCore(Eigen::Index n, double fs, const Band& band, std::uint64_t seed) {
   SpectralCore c;
   c.samples = dsp::bandLimitedNoise(n, fs, band.lowHz, band.highHz, seed);
-  const Eigen::VectorXcd X = dsp::rfft(c.samples);
+  const Eigen::VectorXcd X = dsp::rfft(c.samples, c.samples.size(), /*portable=*/true);
   const double df = fs / static_cast<double>(n);
   c.target = Eigen::VectorXd::Zero(X.size());
   // The magnitudes come from the transform (same scale as repair sees); the mask is the
@@ -34,7 +34,7 @@ SpectralCore randomCore(Eigen::Index n, double fs, const Band& band, std::uint64
 SpectralCore profileCore(Eigen::Index n, double fs, const Band& band, const PsdProfile& profile, std::uint64_t seed) {
   const Band b{std::max(band.lowHz, profile.lowHz()), std::min(band.highHz, profile.highHz())};
   const Eigen::VectorXd noise = dsp::bandLimitedNoise(n, fs, b.lowHz, b.highHz, seed);
-  Eigen::VectorXcd X = dsp::rfft(noise);
+  Eigen::VectorXcd X = dsp::rfft(noise, noise.size(), /*portable=*/true);
   const double df = fs / static_cast<double>(n);
   for (Eigen::Index k = 0; k < X.size(); ++k) {
     if (!inBand(k, df, b)) {
@@ -46,7 +46,7 @@ SpectralCore profileCore(Eigen::Index n, double fs, const Band& band, const PsdP
     X[k] = a > 0.0 ? X[k] * (m / a) : std::complex<double>(m, 0.0);
   }
   SpectralCore c;
-  c.samples = dsp::irfft(X, n);
+  c.samples = dsp::irfft(X, n, /*portable=*/true);
   const double rms = std::sqrt(c.samples.squaredNorm() / static_cast<double>(n));
   if (!(rms > 0.0)) throw Error("profile signal: the profile is zero on every line of the band");
   c.samples /= rms;

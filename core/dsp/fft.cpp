@@ -24,42 +24,45 @@ std::mutex& plannerMutex() {
   return m;
 }
 
-const PlanPair& plansFor(Eigen::Index n) {
-  static std::map<Eigen::Index, PlanPair> cache;
+const PlanPair& plansFor(Eigen::Index n, bool portable = false) {
+  static std::map<std::pair<Eigen::Index, bool>, PlanPair> cache;
   std::lock_guard<std::mutex> lock(plannerMutex());
-  auto it = cache.find(n);
+  auto it = cache.find({n, portable});
   if (it != cache.end()) return it->second;
   double* in = fftw_alloc_real(static_cast<size_t>(n));
   fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(n / 2 + 1));
   PlanPair p;
-  p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE | FFTW_UNALIGNED);
-  p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, FFTW_ESTIMATE | FFTW_UNALIGNED);
+  // FFTW picks SIMD kernels by CPU, which can change the last bit between machines;
+  // portable plans give up SIMD so that generated signals are bit-identical everywhere.
+  const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED | (portable ? FFTW_NO_SIMD : 0u);
+  p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, flags);
+  p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, flags);
   fftw_free(in);
   fftw_free(out);
   if (!p.forward || !p.backward) throw NumericalError("FFTW could not plan a transform of length " + std::to_string(n));
-  return cache.emplace(n, p).first->second;
+  return cache.emplace(std::make_pair(n, portable), p).first->second;
 }
 
 }  // namespace
 
-Eigen::VectorXcd rfft(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index nfft) {
+Eigen::VectorXcd rfft(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index nfft, bool portable) {
   if (nfft < x.size() || nfft < 1)
     throw Error("rfft: transform length " + std::to_string(nfft) + " is shorter than the signal (" +
                 std::to_string(x.size()) + " samples)");
   Eigen::VectorXd padded = Eigen::VectorXd::Zero(nfft);
   padded.head(x.size()) = x;
   Eigen::VectorXcd X(nfft / 2 + 1);
-  fftw_execute_dft_r2c(plansFor(nfft).forward, padded.data(), reinterpret_cast<fftw_complex*>(X.data()));
+  fftw_execute_dft_r2c(plansFor(nfft, portable).forward, padded.data(), reinterpret_cast<fftw_complex*>(X.data()));
   return X;
 }
 
-Eigen::VectorXd irfft(const Eigen::Ref<const Eigen::VectorXcd>& X, Eigen::Index nfft) {
+Eigen::VectorXd irfft(const Eigen::Ref<const Eigen::VectorXcd>& X, Eigen::Index nfft, bool portable) {
   if (X.size() != nfft / 2 + 1)
     throw Error("irfft: " + std::to_string(X.size()) + " lines do not match a length-" + std::to_string(nfft) +
                 " transform");
   Eigen::VectorXcd work = X;  // c2r destroys its input
   Eigen::VectorXd x(nfft);
-  fftw_execute_dft_c2r(plansFor(nfft).backward, reinterpret_cast<fftw_complex*>(work.data()), x.data());
+  fftw_execute_dft_c2r(plansFor(nfft, portable).backward, reinterpret_cast<fftw_complex*>(work.data()), x.data());
   return x / static_cast<double>(nfft);
 }
 

@@ -33,7 +33,7 @@ Eigen::VectorXd bandLimitedNoise(Eigen::Index n, double fs, double fLow, double 
     ++used;
   }
   if (used == 0) throw Error("random signal: the band holds no frequency line; lengthen the record");
-  Eigen::VectorXd x = irfft(X, n);
+  Eigen::VectorXd x = irfft(X, n, /*portable=*/true);
   const double rms = std::sqrt(x.squaredNorm() / static_cast<double>(n));
   return x / rms;
 }
