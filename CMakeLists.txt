@@ -45,6 +45,7 @@ set(SPUDLAB_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The s
 add_subdirectory(core)
 add_subdirectory(acquisition)
 add_subdirectory(calibration)
+add_subdirectory(tools)
 add_subdirectory(app)
 
 if(BUILD_TESTING)

@@ -1,0 +1,105 @@
+// The truth model against analytic beam references (uniform Euler-Bernoulli tube of the
+// lab legs, EI = 361.96 N m^2, m = 0.26368 kg/m): cantilever, fixed-pinned and
+// fixed-fixed frequencies, 12EI/L^3 sway with and without joint springs, and the sway
+// frequency with the hull mass; plus the default rig's documented numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "expect_close.h"
+#include "tools/virtual_lab/truth_model.h"
+#include "vlab_fixtures.h"
+
+namespace spud::vlab {
+namespace {
+
+using spud::test::relClose;
+constexpr double kE = 68.67e9, kI = 5.271e-9, kA = 9.766e-5, kRho = 2700.0, kL = 0.571;
+const double kEI = kE * kI, kM = kRho * kA;
+
+double beamHz(double betaL, double L) { return betaL * betaL / (2 * std::numbers::pi * L * L) * std::sqrt(kEI / kM); }
+
+// No P-delta and axially rigid legs (A x 1e4 at the same mass per length): the
+// textbook sway formulas ignore the hull rotation that the legs' axial strain allows
+// (1.8% of the sway compliance on the lab rig, kept in the truth model).
+VlabCase noPdelta() {
+  VlabCase c = defaultCase();
+  c.session.rig.geometricStiffness = false;
+  for (LegSpec& l : c.session.rig.legs) {
+    l.A *= 1e4;
+    l.density /= 1e4;
+  }
+  return c;
+}
+
+TEST(VlabAnalytic, CantileverLegWithMasslessTop) {
+  VlabCase c = noPdelta();
+  RigSpec& r = c.session.rig;
+  r.legs.resize(1);
+  r.legs[0].support.kr.reset();  // clamped
+  r.hull.mass = 1e-6;
+  r.hull.rotaryInertia = 1e-9;
+  r.lumpedMasses.clear();
+  c.session.channels = {c.session.channels[0], c.session.channels[4]};
+  const TruthModel t = buildTruthModel(c);
+  EXPECT_TRUE(relClose(t.frequencyHz()[0], beamHz(1.875104, kL), 0.005));
+  EXPECT_TRUE(relClose(t.frequencyHz()[1], beamHz(4.694091, kL), 0.005));
+}
+
+TEST(VlabAnalytic, SubstructureFixedPinnedAndFixedFixed) {
+  VlabCase c = noPdelta();
+  const double h = 0.46;
+  RigSpec r = truthRig(c);
+  r.lumpedMasses.clear();
+  r.legs[0].support.kr = 0.0;  // pinned pivot, clamped at the interface
+  EXPECT_TRUE(relClose(substructureFrequencies(r, 0, h)[0], beamHz(3.926602, h), 0.005));
+  r.legs[0].support.kr.reset();  // fixed-fixed
+  EXPECT_TRUE(relClose(substructureFrequencies(r, 0, h)[0], beamHz(4.730041, h), 0.005));
+  EXPECT_TRUE(relClose(substructureFrequencies(r, 0, h)[1], beamHz(7.853205, h), 0.005));
+}
+
+TEST(VlabAnalytic, StaticSwayIs12EIOverL3PerLeg) {
+  const VlabCase c = noPdelta();
+  const double k = 12 * kEI / std::pow(kL, 3) * 3;  // three physical legs
+  EXPECT_TRUE(relClose(1.0 / staticSwayCompliance(truthRig(c)), k, 0.005));
+}
+
+TEST(VlabAnalytic, StaticSwayWithJointSpringsAtBothEnds) {
+  for (double kj : {3e3, 1e4, 1e5}) {
+    VlabCase c = noPdelta();
+    c.effects.legSupportJoint = JointEffect{kj, {}};
+    c.effects.legHullJoint = JointEffect{kj, {}};
+    const double k = 12 * kEI / std::pow(kL, 3) * 3 / (1 + 6 * kEI / (kj * kL));
+    EXPECT_TRUE(relClose(1.0 / staticSwayCompliance(truthRig(c)), k, 0.005)) << "kj " << kj;
+  }
+  // ~1e4 N m/rad at both ends gives the ~70% of theory the built legs showed.
+  const double ratio = 1.0 / (1 + 6 * kEI / (1e4 * kL));
+  EXPECT_NEAR(ratio, 0.72, 0.01);
+}
+
+TEST(VlabAnalytic, SwayFrequencyWithHullMass) {
+  VlabCase c = noPdelta();
+  RigSpec& r = c.session.rig;
+  for (LegSpec& l : r.legs) l.support.kr.reset();
+  const TruthModel t = buildTruthModel(c);
+  const double k = 12 * kEI / std::pow(kL, 3) * 3;
+  // Rayleigh: hull + 13/35 of the legs + the triax at its sway-shape ordinate squared.
+  const double xi = 0.46 / kL, shape = 3 * xi * xi - 2 * xi * xi * xi;
+  const double m = r.hull.mass + 13.0 / 35.0 * 3 * kM * kL + 0.040 * shape * shape;
+  EXPECT_TRUE(relClose(t.frequencyHz()[0], std::sqrt(k / m) / (2 * std::numbers::pi), 0.005));
+}
+
+TEST(VlabAnalytic, DefaultRigDocumentedNumbers) {
+  const VlabCase c = defaultCase();
+  const TruthModel t = buildTruthModel(c);
+  EXPECT_NEAR(t.frequencyHz()[0], 8.78, 0.01);  // hull mass 8.471 kg chosen for this
+  const Eigen::VectorXd sub = substructureFrequencies(c.session.rig, 0, 0.46);
+  EXPECT_GT(sub[0], 200.0);
+  EXPECT_LT(sub[0], 500.0);
+  std::cout << "default rig: sway " << t.frequencyHz()[0] << " Hz, complete modes " << t.frequencyHz().head(5).transpose()
+            << " Hz; substructure (0-0.46 m) " << sub.transpose() << " Hz\n";
+}
+
+}  // namespace
+}  // namespace spud::vlab
