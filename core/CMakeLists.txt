@@ -1,5 +1,5 @@
-# Qt-free structural core: model, analyses, DSP primitives, session I/O.
+# Qt-free structural core: model, analyses, DSP primitives, session I/O, identification.
 spudlab_library(spudlab_core ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spudlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                          PkgConfig::FFTW3 Threads::Threads)
+                                          PkgConfig::FFTW3 Threads::Threads Ceres::ceres)
 target_compile_definitions(spudlab_core PUBLIC EIGEN_MPL2_ONLY)

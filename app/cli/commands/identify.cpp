@@ -1,0 +1,220 @@
+// spudlab-cli identify: substructural identification of the instrumented leg's support
+// fixity (and Rayleigh damping) from the session's shaker records, record by record, in
+// the time or the frequency domain (issue 6).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "acquisition/channel_map.h"
+#include "acquisition/scope/scope_import.h"
+#include "app/cli/command_registry.h"
+#include "core/dsp/differentiate.h"
+#include "core/identification/identify.h"
+#include "core/model/frame_model.h"
+#include "core/util/error.h"
+
+namespace spud::cli {
+namespace {
+
+using nlohmann::json;
+
+// Channels of the session that the substructure needs: interface and internal sensors.
+struct SensorPlan {
+  int interfaceChannel[3] = {-1, -1, -1};  // acceleration_x, acceleration_y, angular_(velocity|acceleration)
+  bool gyro = false;                       // interface rotation measured as angular velocity
+  std::vector<int> internal;               // acceleration_x channels below the interface
+  int force = -1;
+};
+
+SensorPlan planSensors(const Session& s) {
+  const SubstructureSpec& ss = s.identification->substructure;
+  SensorPlan p;
+  for (int i = 0; i < static_cast<int>(s.channels.size()); ++i) {
+    const ChannelSpec& c = s.channels[i];
+    if (c.quantity == "force") p.force = i;
+    if (c.at.leg != ss.leg) continue;
+    const bool atInterface = std::abs(c.at.height - ss.interfaceHeight) < 1e-9;
+    if (atInterface && c.quantity == "acceleration_x") p.interfaceChannel[0] = i;
+    if (atInterface && c.quantity == "acceleration_y") p.interfaceChannel[1] = i;
+    if (atInterface && c.quantity == "angular_acceleration") p.interfaceChannel[2] = i, p.gyro = false;
+    if (atInterface && c.quantity == "angular_velocity" && p.interfaceChannel[2] < 0) p.interfaceChannel[2] = i, p.gyro = true;
+    if (!atInterface && c.at.height < ss.interfaceHeight && c.quantity == "acceleration_x") p.internal.push_back(i);
+  }
+  const char* names[3] = {"acceleration_x", "acceleration_y", "angular_velocity (or angular_acceleration)"};
+  for (int k = 0; k < 3; ++k)
+    if (p.interfaceChannel[k] < 0)
+      throw InputError("session.json channels", std::string("identification needs ") + names[k] + " at the interface (leg " +
+                                                    std::to_string(ss.leg) + ", height " + std::to_string(ss.interfaceHeight) +
+                                                    " m); no channel measures it");
+  if (p.internal.empty())
+    throw InputError("session.json channels", "identification needs at least one acceleration_x channel on leg " +
+                                                  std::to_string(ss.leg) + " below the interface");
+  return p;
+}
+
+ident::SubstructureRecord loadRecord(const Session& s, const DynamicTestSpec& t, size_t index, const SensorPlan& plan) {
+  const std::string field = "dynamic_tests[" + std::to_string(index) + "].record";
+  const std::filesystem::path path = s.resolve(t.record, field);
+  const acq::ScopeRecord rec = acq::importScopeCsv(path);
+  acq::ConditioningOptions co;
+  co.dc = acq::DcRemoval::WholeRecord;
+  const std::vector<acq::PhysicalSignal> sig = acq::applyChannelMap(rec, s.channels, co, "session.json channels");
+  auto find = [&](int channelIndex) -> const acq::PhysicalSignal& {
+    for (const auto& x : sig)
+      if (x.channel == s.channels[channelIndex].channel && x.quantity == s.channels[channelIndex].quantity) return x;
+    throw InputError(path.string(), "channel " + s.channels[channelIndex].channel + " is missing");
+  };
+  const acq::PhysicalSignal& first = find(plan.interfaceChannel[0]);
+  const Eigen::Index n = static_cast<Eigen::Index>(first.values.size());
+  ident::SubstructureRecord r;
+  r.label = t.label;
+  r.sampleRate = 1.0 / first.sampleInterval;
+  r.interface.resize(3, n);
+  for (int k = 0; k < 3; ++k) {
+    const auto& v = find(plan.interfaceChannel[k]).values;
+    r.interface.row(k) = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).transpose();
+  }
+  if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
+  r.internal.resize(static_cast<Eigen::Index>(plan.internal.size()), n);
+  for (size_t i = 0; i < plan.internal.size(); ++i) {
+    const auto& v = find(plan.internal[i]).values;
+    r.internal.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).transpose();
+  }
+  if (plan.force >= 0) {
+    const auto& v = find(plan.force).values;
+    r.force = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  return r;
+}
+
+json paramsJson(const ident::SubstructureParameters& p) {
+  return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
+}
+
+int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (args.positionals().size() != 1) throw UsageError{"give one session folder"};
+  const Session s = readSession(args.positionals()[0]);
+  if (!s.identification) throw InputError("session.json", "the session has no identification block");
+  const IdentificationSpec& id = *s.identification;
+  const SubstructureSpec& ss = id.substructure;
+  const std::string domain = args.option("domain", "time");
+  if (domain != "time" && domain != "frequency") throw UsageError{"--domain must be time or frequency"};
+  const std::string optimizer = args.option("optimizer", "ssrm");
+  if (optimizer != "ssrm") throw UsageError{"--optimizer: only ssrm (SSRM over iGAMAS) is available"};
+
+  // Everything is checked before any computation.
+  std::vector<ident::Unknown> unknowns;
+  for (const UnknownBounds& b : id.unknowns) unknowns.push_back({b.name, b.min, b.max});
+  ident::validateUnknowns(unknowns);
+  const SensorPlan plan = planSensors(s);
+  std::vector<Location> stations;
+  for (const ChannelSpec& c : s.channels) stations.push_back(c.at);
+  stations.push_back(Location::onLeg(ss.leg, ss.interfaceHeight));
+  const FrameModel model = buildFrameModel(s.rig, stations);
+  std::vector<OutputSpec> internal;
+  for (int i : plan.internal) internal.push_back(outputForQuantity("acceleration_x", s.channels[i].at, s.channels[i].channel));
+  const ident::ReducedSubstructure reduced(model, ss.leg, ss.interfaceHeight, internal);
+
+  std::set<std::string> wanted;
+  if (const auto list = args.option("records")) {
+    std::stringstream in(*list);
+    for (std::string item; std::getline(in, item, ',');) wanted.insert(item);
+  }
+  std::vector<size_t> chosen;
+  for (size_t i = 0; i < s.dynamicTests.size(); ++i)
+    if (wanted.empty() || wanted.count(s.dynamicTests[i].label)) chosen.push_back(i);
+  if (chosen.empty()) throw InputError("session.json dynamic_tests", "no shaker record to identify");
+
+  ident::SubstructureParameters start;
+  start.supportKr = s.rig.legs[ss.leg].support.kr.value_or(0.0);
+  if (s.rig.damping.type == DampingSpec::Type::Rayleigh) start.alpha = s.rig.damping.alpha, start.beta = s.rig.damping.beta;
+  ident::IdentifyOptions opt;
+  opt.domain = domain == "time" ? ident::Domain::Time : ident::Domain::Frequency;
+  opt.objective.bandLowHz = id.bandLowHz;
+  opt.objective.bandHighHz = id.bandHighHz;
+  opt.objective.samples = id.samples;
+  opt.objective.skipSeconds = id.skipSeconds;
+  opt.ga.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
+  opt.ga.runs = static_cast<int>(args.integer("runs", opt.ga.runs));
+  opt.ga.generations = static_cast<int>(args.integer("generations", opt.ga.generations));
+  opt.ga.threads = std::max<int>(1, std::min<int>(static_cast<int>(args.integer("jobs", 1)),
+                                                  static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  json warnings = json::array();
+  // The excluded start must cover ~5 decay time constants of the slowest in-band mode.
+  const Eigen::VectorXd f = reduced.frequenciesHz(start);
+  for (Eigen::Index k = 0; k < f.size(); ++k) {
+    const double w = 2 * M_PI * f[k];
+    if (f[k] < id.bandLowHz * 0.8 || f[k] > id.bandHighHz * 1.5) continue;
+    const double tau = 2.0 / (start.alpha + start.beta * w * w);
+    if (id.skipSeconds < 5 * tau) {
+      std::ostringstream m;
+      m << "skip_seconds " << id.skipSeconds << " s is shorter than 5 decay time constants (" << 5 * tau
+        << " s) of the substructure mode at " << f[k] << " Hz with the rig's damping";
+      warnings.push_back(m.str());
+      err << "warning: " << m.str() << "\n";
+    }
+  }
+  const bool progress = args.flag("progress");
+  json records = json::array();
+  std::vector<double> krs;
+  for (size_t i : chosen) {
+    const ident::SubstructureRecord rec = loadRecord(s, s.dynamicTests[i], i, plan);
+    const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
+      if (progress) {
+        json line{{"record", rec.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
+                  {"mean_fitness", g.meanFitness}, {"evaluations", g.evaluations}};
+        json best, lim;
+        for (size_t k = 0; k < unknowns.size(); ++k) {
+          const auto& u = unknowns[k];
+          const double span = u.max - u.min;
+          best[u.name] = u.min + g.best[static_cast<Eigen::Index>(k)] * span;
+          lim[u.name] = {u.min + g.limits.lo[static_cast<Eigen::Index>(k)] * span, u.min + g.limits.hi[static_cast<Eigen::Index>(k)] * span};
+        }
+        line["best"] = best;
+        line["limits"] = lim;
+        err << line.dump() << "\n";
+      }
+      return true;
+    };
+    const ident::RecordIdentification r = ident::identifyRecord(reduced, rec, start, unknowns, opt, pf);
+    krs.push_back(r.parameters.supportKr);
+    records.push_back({{"label", r.label}, {"record", s.dynamicTests[i].record}, {"parameters", paramsJson(r.parameters)},
+                       {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
+                       {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
+                       {"polished", r.polished}});
+  }
+  const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
+  json unk = json::array();
+  for (const auto& u : unknowns) unk.push_back({{"name", u.name}, {"min", u.min}, {"max", u.max}});
+  json doc{{"domain", domain}, {"optimizer", optimizer}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
+           {"summary", {{"support_kr", {{"mean", sum.mean}, {"std", sum.std}, {"reference", sum.reference},
+                                          {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
+           {"warnings", warnings}};
+  doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.flag("json")) {
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+  out << "Identified support_kr (" << domain << " domain):\n";
+  for (const json& r : records)
+    out << "  " << r["label"].get<std::string>() << ": " << r["parameters"]["support_kr"].get<double>() << " N m/rad (SE "
+        << r["std_errors"].value("support_kr", 0.0) << ")\n";
+  out << "  mean " << sum.mean << ", static reference " << sum.reference << ", mean error " << sum.meanErrorPct
+      << "%, error of the mean " << sum.errorOfMeanPct << "%\n";
+  return 0;
+}
+
+const bool registered = registerCommand(
+    {"identify", "identify the support fixity from shaker records (time or frequency domain)",
+     "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
+     "[--runs N] [--generations N] [--progress] [--json]",
+     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations"}, &runIdentify});
+
+}  // namespace
+}  // namespace spud::cli

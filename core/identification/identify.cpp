@@ -1,0 +1,175 @@
+#include "core/identification/identify.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <memory>
+
+#include "core/util/error.h"
+
+namespace spud::ident {
+namespace {
+
+double& slot(SubstructureParameters& p, const std::string& name) {
+  if (name == "support_kr") return p.supportKr;
+  if (name == "alpha") return p.alpha;
+  if (name == "beta") return p.beta;
+  throw InputError("identification.unknowns", "unknown '" + name + "' is not supported (support_kr, alpha, beta)");
+}
+
+// Maps normalised genes u in [0, 1] to parameters.
+SubstructureParameters fromGenes(const double* u, const SubstructureParameters& start, const std::vector<Unknown>& unk) {
+  SubstructureParameters p = start;
+  for (size_t i = 0; i < unk.size(); ++i) slot(p, unk[i].name) = unk[i].min + u[i] * (unk[i].max - unk[i].min);
+  return p;
+}
+
+// The residual vector behind a domain's fitness.
+Eigen::VectorXd residualsOf(const TimeDomainObjective* t, const FrequencyDomainObjective* f, const SubstructureParameters& p) {
+  return t ? t->residuals(p) : f->residuals(p);
+}
+
+struct ResidualFunctor {
+  const TimeDomainObjective* t;
+  const FrequencyDomainObjective* f;
+  SubstructureParameters start;
+  std::vector<Unknown> unk;
+  bool operator()(double const* const* params, double* out) const {
+    try {
+      const Eigen::VectorXd r = residualsOf(t, f, fromGenes(params[0], start, unk));
+      Eigen::Map<Eigen::VectorXd>(out, r.size()) = r;
+      return true;
+    } catch (const NumericalError&) {
+      return false;  // Ceres steps back from a non-physical point
+    }
+  }
+};
+
+}  // namespace
+
+double parameterValue(const SubstructureParameters& p, const std::string& name) {
+  SubstructureParameters q = p;
+  return slot(q, name);
+}
+
+void validateUnknowns(const std::vector<Unknown>& unknowns) {
+  if (unknowns.empty()) throw InputError("identification.unknowns", "nothing to identify");
+  SubstructureParameters probe;
+  for (const Unknown& u : unknowns) {
+    slot(probe, u.name);
+    if (!(u.min < u.max)) throw InputError("identification.unknowns." + u.name, "min must be below max");
+    if (u.min < 0.0) throw InputError("identification.unknowns." + u.name, "bounds must not be negative");
+    if (u.name == "support_kr" && !(u.min > 0.0)) throw InputError("identification.unknowns.support_kr", "min must be positive");
+  }
+}
+
+RecordIdentification identifyRecord(const ReducedSubstructure& model, const SubstructureRecord& rec,
+                                    const SubstructureParameters& start, const std::vector<Unknown>& unk,
+                                    const IdentifyOptions& opt, const ProgressFn& progress) {
+  validateUnknowns(unk);
+  std::unique_ptr<TimeDomainObjective> tObj;
+  std::unique_ptr<FrequencyDomainObjective> fObj;
+  if (opt.domain == Domain::Time) tObj = std::make_unique<TimeDomainObjective>(model, rec, opt.objective);
+  else fObj = std::make_unique<FrequencyDomainObjective>(model, rec, opt.objective);
+  const Eigen::Index d = static_cast<Eigen::Index>(unk.size());
+  const FitnessFn fitness = [&](const Eigen::VectorXd& u) {
+    const SubstructureParameters p = fromGenes(u.data(), start, unk);
+    return tObj ? tObj->fitness(p) : fObj->fitness(p);
+  };
+  Limits unit{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)};
+  const GaResult ga = ssrmSearch(fitness, unit, opt.ga, progress);
+  RecordIdentification out;
+  out.label = rec.label;
+  out.evaluations = ga.evaluations;
+  out.cancelled = ga.cancelled;
+  Eigen::VectorXd u = ga.best;
+  out.fitness = ga.bestFitness;
+
+  // Local refinement and standard errors.
+  if (opt.polish && !ga.cancelled) {
+    const Eigen::Index m = residualsOf(tObj.get(), fObj.get(), fromGenes(u.data(), start, unk)).size();
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<ResidualFunctor, ceres::CENTRAL>(
+        new ResidualFunctor{tObj.get(), fObj.get(), start, unk});
+    cost->AddParameterBlock(static_cast<int>(d));
+    cost->SetNumResiduals(static_cast<int>(m));
+    ceres::Problem problem;
+    problem.AddResidualBlock(cost, nullptr, u.data());
+    for (int i = 0; i < d; ++i) {
+      problem.SetParameterLowerBound(u.data(), i, 0.0);
+      problem.SetParameterUpperBound(u.data(), i, 1.0);
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = 50;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary sum;
+    ceres::Solve(so, &problem, &sum);
+    out.polished = sum.IsSolutionUsable();
+    out.polishMessage = sum.message;
+    const double f1 = fitness(u);
+    if (!out.polished || !(f1 >= out.fitness)) {
+      u = ga.best;  // keep the GA's best if the polish did not improve the fitness
+    } else {
+      out.fitness = f1;
+    }
+  }
+  out.parameters = fromGenes(u.data(), start, unk);
+
+  // Standard errors from the Jacobian at the optimum: cov = s^2 (J^T J)^-1. The residuals
+  // are band-limited, hence correlated; s^2 uses the effective number of independent
+  // residuals (time domain: samples x band / Nyquist) rather than their count.
+  const Eigen::VectorXd r0 = residualsOf(tObj.get(), fObj.get(), out.parameters);
+  Eigen::MatrixXd J(r0.size(), d);
+  for (Eigen::Index i = 0; i < d; ++i) {
+    const double h = 1e-4;
+    Eigen::VectorXd up = u, dn = u;
+    up[i] = std::min(1.0, u[i] + h);
+    dn[i] = std::max(0.0, u[i] - h);
+    J.col(i) = (residualsOf(tObj.get(), fObj.get(), fromGenes(up.data(), start, unk)) -
+                residualsOf(tObj.get(), fObj.get(), fromGenes(dn.data(), start, unk))) /
+               (up[i] - dn[i]);
+  }
+  const double band = opt.objective.bandHighHz - opt.objective.bandLowHz;
+  const double independent = tObj ? static_cast<double>(r0.size()) * band / (rec.sampleRate / 2.0)
+                                  : static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines);
+  const double s2 = r0.squaredNorm() / std::max(1.0, independent - static_cast<double>(d)) *
+                    (static_cast<double>(r0.size()) / std::max(1.0, independent));
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(d, d, std::numeric_limits<double>::infinity());
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
+  if (lu.isInvertible()) cov = s2 * lu.inverse();
+  for (Eigen::Index i = 0; i < d; ++i) {
+    const Unknown& k = unk[static_cast<size_t>(i)];
+    const double span = k.max - k.min, se = std::sqrt(std::max(0.0, cov(i, i))) * span;
+    out.stdErrors[k.name] = se;
+    if (u[i] < 0.005 || u[i] > 0.995) out.atBound.push_back(k.name);
+    const double value = parameterValue(out.parameters, k.name);
+    bool weak = !std::isfinite(se) || se > 0.5 * std::abs(value);
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double c = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+      out.correlations[k.name][unk[static_cast<size_t>(j)].name] = c;
+      if (j != i && std::abs(c) > 0.99) weak = true;
+    }
+    if (weak) out.unidentifiable.push_back(k.name);
+  }
+  return out;
+}
+
+ParameterSummary summarize(const std::vector<double>& v, double ref) {
+  ParameterSummary s;
+  s.reference = ref;
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+  s.std = v.size() > 1 ? std::sqrt(s.std / static_cast<double>(v.size() - 1)) : 0.0;
+  if (ref != 0.0) {
+    for (double x : v) s.meanErrorPct += std::abs(x - ref) / std::abs(ref) * 100.0;
+    s.meanErrorPct /= static_cast<double>(v.size());
+    s.errorOfMeanPct = std::abs(s.mean - ref) / std::abs(ref) * 100.0;
+  }
+  return s;
+}
+
+}  // namespace spud::ident

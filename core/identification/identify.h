@@ -1,0 +1,60 @@
+#pragma once
+// Identification of one record and of a set of records: SSRM/iGAMAS global search on the
+// chosen domain's fitness, then a Ceres Levenberg-Marquardt polish on the residual vector
+// behind it, standard errors from the Jacobian at the optimum, identifiability flags and
+// bound hits; over records, the study's two error measures.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/identification/ga/igamas.h"
+#include "core/identification/objectives.h"
+
+namespace spud::ident {
+
+enum class Domain { Time, Frequency };
+
+struct Unknown {
+  std::string name;  // support_kr, alpha, beta
+  double min = 0.0, max = 0.0;
+};
+
+struct IdentifyOptions {
+  Domain domain = Domain::Time;
+  GaOptions ga;
+  ObjectiveOptions objective;
+  bool polish = true;
+};
+
+struct RecordIdentification {
+  std::string label;
+  SubstructureParameters parameters;
+  std::map<std::string, double> stdErrors;
+  std::map<std::string, std::map<std::string, double>> correlations;
+  std::vector<std::string> atBound;        // unknowns that ended within 0.5% of a search bound
+  std::vector<std::string> unidentifiable; // standard error above half the value, or |correlation| > 0.99
+  double fitness = 0.0;
+  long evaluations = 0;
+  bool polished = false;
+  std::string polishMessage;
+  bool cancelled = false;
+};
+
+// Validates the unknowns (known names, min < max) before any computation.
+void validateUnknowns(const std::vector<Unknown>& unknowns);
+
+RecordIdentification identifyRecord(const ReducedSubstructure& model, const SubstructureRecord& rec,
+                                    const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
+                                    const IdentifyOptions& opt, const ProgressFn& progress = {});
+
+struct ParameterSummary {
+  double mean = 0.0, std = 0.0;
+  double reference = 0.0;       // e.g. the static-test value of support_kr (0: none)
+  double meanErrorPct = 0.0;    // mean over records of |K_i - K_ref| / K_ref
+  double errorOfMeanPct = 0.0;  // |mean K - K_ref| / K_ref
+};
+ParameterSummary summarize(const std::vector<double>& values, double reference);
+
+double parameterValue(const SubstructureParameters& p, const std::string& name);
+
+}  // namespace spud::ident

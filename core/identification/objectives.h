@@ -1,0 +1,73 @@
+#pragma once
+// The identification objectives (thesis eqs. 3.5 and 4.1), evaluated with the reduced
+// substructure's exact transfer functions on a zero-padded spectrum: the sampled
+// interface signals are treated as band-limited, so the forward model carries no
+// time-step error (a plain Newmark at the records' 0.5 ms step lowers the ~500 Hz mode by
+// ~20% and biases support_kr; see ident_objectives_test).
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/identification/record.h"
+#include "core/identification/reduced_substructure.h"
+
+namespace spud::ident {
+
+struct ObjectiveOptions {
+  double bandLowHz = 200.0, bandHighHz = 500.0;
+  Eigen::Index samples = 4096;  // record samples used (from the start)
+  double skipSeconds = 0.4;     // start excluded from the time-domain fitness (unknown initial state)
+  double endTrimSeconds = 0.05; // end excluded: the zero-phase band filter rings there
+  double c = 1e-6;              // small constant of eqs. 3.5 / 4.1 against singularity
+  // Frequency domain: segments of `segment` samples (Hann), zero-padded to `nfft`,
+  // averaged over the record after `skipSeconds`, Parzen-smoothed over `parzenLines`.
+  Eigen::Index segment = 2048, nfft = 16384;
+  int parzenLines = 8;
+};
+
+// Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
+// with both signals passed through the same band filter.
+class TimeDomainObjective {
+ public:
+  TimeDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
+  // Residual vector (a^meas - a^sim) / sqrt(E[(a^meas)^2]) over outputs and used samples.
+  Eigen::VectorXd residuals(const SubstructureParameters& p) const;
+  double fitness(const SubstructureParameters& p) const;
+  // Band-filtered measured and simulated outputs over the fitted samples (for plots).
+  Eigen::MatrixXd measured() const { return measured_; }
+  Eigen::MatrixXd simulated(const SubstructureParameters& p) const;
+
+ private:
+  Eigen::VectorXd bandFilter(const Eigen::VectorXd& x) const;
+
+  const ReducedSubstructure& model_;
+  ObjectiveOptions opt_;
+  Eigen::Index nfft_ = 0, first_ = 0, last_ = 0, kLo_ = 0, kHi_ = 0, samples_ = 0;
+  Eigen::VectorXd omega_;           // lines 1..nfft/2, rad/s
+  Eigen::MatrixXcd inputSpectrum_;  // 3 x lines
+  Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
+  Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
+};
+
+// Frequency domain, eq. 4.1: fitness = 1 / (c + sum over band lines and j <= k of
+// |S_jk^meas - S_jk^sim| / sqrt(E[a_j^2] E[a_k^2])), S^sim = T S_aa^meas T^H (eq. 2.31).
+// The thesis normalises by E[a_j a_k]; its square-root form here cannot vanish for an
+// uncorrelated pair.
+class FrequencyDomainObjective {
+ public:
+  FrequencyDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
+  Eigen::VectorXd residuals(const SubstructureParameters& p) const;  // weighted |S^meas - S^sim| terms
+  double fitness(const SubstructureParameters& p) const;
+  const Eigen::VectorXd& frequencyHz() const { return freqHz_; }
+  // Measured and simulated auto-PSD of each output on the band lines (for plots).
+  Eigen::MatrixXd measuredPsd() const;
+  Eigen::MatrixXd simulatedPsd(const SubstructureParameters& p) const;
+
+ private:
+  const ReducedSubstructure& model_;
+  ObjectiveOptions opt_;
+  Eigen::VectorXd omega_, freqHz_;
+  std::vector<Eigen::MatrixXcd> Saa_, Syy_;  // per band line: interface (3x3) and output cross-PSD
+  Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
+};
+
+}  // namespace spud::ident

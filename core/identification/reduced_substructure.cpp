@@ -1,0 +1,167 @@
+#include "core/identification/reduced_substructure.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <numbers>
+
+#include "core/model/damping.h"
+#include "core/util/error.h"
+
+namespace spud::ident {
+namespace {
+
+Eigen::MatrixXd pick(const Eigen::MatrixXd& A, const std::vector<Eigen::Index>& rows, const std::vector<Eigen::Index>& cols) {
+  Eigen::MatrixXd out(rows.size(), cols.size());
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t k = 0; k < cols.size(); ++k) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = A(rows[i], cols[k]);
+  return out;
+}
+
+Eigen::MatrixXd sym(const Eigen::MatrixXd& A) { return 0.5 * (A + A.transpose()); }
+
+}  // namespace
+
+ReducedSubstructure::ReducedSubstructure(const FrameModel& model, int leg, double interfaceHeight,
+                                         const std::vector<OutputSpec>& outputs, int keptModes) {
+  const LegSpec& legSpec = model.rig().legs.at(static_cast<size_t>(leg));
+  supportJoint_ = legSpec.joints.supportKr;
+  const StructuralMatrices s{model.M(), Eigen::MatrixXd::Zero(model.dofCount(), model.dofCount()), model.K()};
+  const Substructure sub = Substructure::onLeg(model, s, leg, 0.0, interfaceHeight);
+
+  // Interface: the three components of the interface node, in the order u, v, theta.
+  const int node = model.nodeAt(Location::onLeg(leg, interfaceHeight), "identification.substructure.interface_height");
+  std::vector<Eigen::Index> jOrder;
+  for (int c = 0; c < 3; ++c) {
+    const DofExpr& e = model.nodes()[node].dof[c];
+    if (e.size() != 1) throw InputError("identification.substructure", "the interface node must have free u, v and theta");
+    const auto it = std::find(sub.interfaceDofs().begin(), sub.interfaceDofs().end(), e[0].dof);
+    if (it == sub.interfaceDofs().end()) throw InputError("identification.substructure", "the interface node is not the substructure's interface");
+    jOrder.push_back(it - sub.interfaceDofs().begin());
+  }
+  if (sub.nj() != 3)
+    throw InputError("identification.substructure", "the substructure must connect to the rest through its interface node only (found " +
+                                                        std::to_string(sub.nj()) + " interface DOFs)");
+  interfaceNames_ = {"acceleration_x", "acceleration_y", "angular_acceleration"};
+
+  // The pivot rotation: the DOF of the support's rotational spring.
+  const std::string label = "support " + legSpec.id + " kr";
+  const FrameSpring* spring = nullptr;
+  for (const FrameSpring& sp : model.springs())
+    if (sp.label == label) spring = &sp;
+  if (!spring)
+    throw InputError("rig.legs[" + std::to_string(leg) + "].support.kr",
+                     "the support must be a rotational spring (a number, not null or 0) to identify its stiffness");
+  const auto& r = sub.internalDofs();
+  const Eigen::Index b = std::find(r.begin(), r.end(), spring->a[0].dof) - r.begin();
+  Eigen::MatrixXd K0 = sub.Krr;
+  K0(b, b) -= spring->k;  // K_rr = K0 + kr e_b e_b^T
+  std::vector<Eigen::Index> interior, all;
+  for (Eigen::Index i = 0; i < sub.nr(); ++i) {
+    all.push_back(i);
+    if (i != b) interior.push_back(i);
+  }
+  // Ritz basis, fixed for every kr: the static responses to a pivot moment and to unit
+  // interface motions at kr = 0, K0^-1 e and K0^-1 K_rj, span -K_rr(kr)^-1 K_rj for all kr
+  // (Sherman-Morrison: K_rr^-1 = K0^-1 - kr K0^-1 e e^T K0^-1 / (1 + kr e^T K0^-1 e)), so
+  // the quasi-static part is exact; the lowest modes of the pivot-fixed substructure add
+  // the dynamics. Then K_red(kr) = V^T K0 V + kr (V^T e)(V^T e)^T exactly.
+  const Eigen::LLT<Eigen::MatrixXd> k0(K0);
+  if (k0.info() != Eigen::Success) throw NumericalError("reduced substructure: the substructure is unstable without its support spring");
+  Eigen::MatrixXd statics(sub.nr(), 1 + sub.nj());
+  statics.col(0) = k0.solve(Eigen::VectorXd::Unit(sub.nr(), b));
+  statics.rightCols(sub.nj()) = k0.solve(sub.Krj);
+  const Eigen::MatrixXd Kii = pick(K0, interior, interior), Mii = pick(sub.Mrr, interior, interior);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kii, Mii);
+  if (es.info() != Eigen::Success) throw NumericalError("reduced substructure: fixed-interface modes did not converge");
+  const Eigen::Index nf = keptModes < 0 ? static_cast<Eigen::Index>(interior.size())
+                                        : std::min<Eigen::Index>(keptModes, static_cast<Eigen::Index>(interior.size()));
+  // M-orthonormal basis by modified Gram-Schmidt (twice, for stability), modes first, then
+  // the static shapes; a shape already spanned (all modes kept) is dropped. The columns
+  // differ in scale by many orders (a pivot moment moves the leg ~1e-4 m, an interface
+  // translation ~1 m), which an eigen-decomposition of their Gram matrix does not survive.
+  std::vector<Eigen::VectorXd> cols;
+  for (Eigen::Index m = 0; m < nf; ++m) {
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(sub.nr());
+    for (size_t i = 0; i < interior.size(); ++i) full[interior[i]] = es.eigenvectors()(static_cast<Eigen::Index>(i), m);
+    cols.push_back(full);
+  }
+  for (Eigen::Index c = 0; c < statics.cols(); ++c) cols.push_back(statics.col(c));
+  std::vector<Eigen::VectorXd> basis;
+  for (Eigen::VectorXd v : cols) {
+    const double norm0 = std::sqrt(v.dot(sub.Mrr * v));
+    for (int pass = 0; pass < 2; ++pass)
+      for (const Eigen::VectorXd& q : basis) v -= q.dot(sub.Mrr * v) * q;
+    const double norm = std::sqrt(v.dot(sub.Mrr * v));
+    if (norm > 1e-8 * norm0) basis.push_back(v / norm);
+  }
+  Eigen::MatrixXd V(sub.nr(), static_cast<Eigen::Index>(basis.size()));
+  for (size_t i = 0; i < basis.size(); ++i) V.col(static_cast<Eigen::Index>(i)) = basis[i];
+  pivot_ = V.row(b).transpose();
+  Kcb0_ = sym(V.transpose() * K0 * V);
+  Mcb_ = sym(V.transpose() * sub.Mrr * V);
+  const Eigen::MatrixXd Krj = pick(sub.Krj, all, jOrder), Mrj = pick(sub.Mrj, all, jOrder);
+  KrjCb_ = V.transpose() * Krj;
+  MrjCb_ = V.transpose() * Mrj;
+  const Eigen::MatrixXd S = outputSelectors(model, outputs);
+  outR_.resize(S.rows(), V.cols());
+  outJ_.resize(S.rows(), 3);
+  for (Eigen::Index i = 0; i < S.rows(); ++i) {
+    if (outputs[static_cast<size_t>(i)].derivative != Derivative::Acceleration)
+      throw InputError("identification", "internal responses must be accelerations");
+    Eigen::RowVectorXd sr, sj;
+    sub.split(S.row(i), sr, sj);
+    outR_.row(i) = sr * V;
+    for (int c = 0; c < 3; ++c) outJ_(i, c) = sj[jOrder[static_cast<size_t>(c)]];
+  }
+}
+
+double ReducedSubstructure::effectivePivotStiffness(double kr) const {
+  if (!supportJoint_) return kr;
+  return kr * *supportJoint_ / (kr + *supportJoint_);
+}
+
+namespace {
+struct ModalSet {
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd phi;
+};
+ModalSet reducedModes(const Eigen::MatrixXd& Kcb0, const Eigen::MatrixXd& Mcb, const Eigen::VectorXd& pivot, double keff) {
+  if (!(keff > 0.0) || !std::isfinite(keff)) throw NumericalError("support kr must be positive and finite, got " + std::to_string(keff));
+  Eigen::MatrixXd K = Kcb0 + keff * pivot * pivot.transpose();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, Mcb);
+  if (es.info() != Eigen::Success || es.eigenvalues()[0] <= 0.0)
+    throw NumericalError("reduced substructure eigenproblem failed for kr = " + std::to_string(keff));
+  return {es.eigenvalues(), es.eigenvectors()};
+}
+}  // namespace
+
+void ReducedSubstructure::transfer(const SubstructureParameters& p, const Eigen::VectorXd& omega,
+                                   std::vector<Eigen::MatrixXcd>& out) const {
+  using C = std::complex<double>;
+  if (!(p.alpha >= 0.0) || !(p.beta >= 0.0)) throw NumericalError("Rayleigh alpha and beta must be >= 0");
+  const ModalSet m = reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr));
+  const Eigen::MatrixXd A = outR_ * m.phi;                   // outputs x modes
+  const Eigen::MatrixXd BK = m.phi.transpose() * KrjCb_;     // modes x 3
+  const Eigen::MatrixXd BM = m.phi.transpose() * MrjCb_;
+  const Eigen::VectorXd c = p.alpha + p.beta * m.lambda.array();
+  const Eigen::Index nm = m.lambda.size(), no = A.rows();
+  out.resize(static_cast<size_t>(omega.size()));
+  Eigen::MatrixXcd Z(nm, 3);
+  for (Eigen::Index k = 0; k < omega.size(); ++k) {
+    const double w = omega[k];
+    const C kFactor(1.0, w * p.beta), mFactor(-w * w, w * p.alpha);
+    for (Eigen::Index q = 0; q < nm; ++q) {
+      const C h = 1.0 / C(m.lambda[q] - w * w, w * c[q]);
+      Z.row(q) = (h * kFactor) * BK.row(q).cast<C>() + (h * mFactor) * BM.row(q).cast<C>();
+    }
+    Eigen::MatrixXcd& T = out[static_cast<size_t>(k)];
+    T.resize(no, 3);
+    T = outJ_.cast<C>() - A.cast<C>() * Z;
+  }
+}
+
+Eigen::VectorXd ReducedSubstructure::frequenciesHz(const SubstructureParameters& p) const {
+  return reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr)).lambda.cwiseSqrt() / (2 * std::numbers::pi);
+}
+
+}  // namespace spud::ident

@@ -1,0 +1,26 @@
+#pragma once
+// The default 1:210 lower-leg substructure and noise-free synthetic records of it.
+#include "core/identification/identify.h"
+#include "core/identification/synthetic_record.h"
+#include "core/model/builtin_rigs.h"
+
+namespace spud::test {
+
+struct LowerLegCase {
+  Session session = builtinSession("lab-1to210");
+  std::vector<Location> stations{Location::onLeg(0, 0.143), Location::onLeg(0, 0.286), Location::onLeg(0, 0.428)};
+  FrameModel model = buildFrameModel(session.rig, stations);
+  StructuralMatrices s = structuralMatrices(model);
+  std::vector<OutputSpec> internal{outputForQuantity("acceleration_x", stations[0], "CH6"),
+                                   outputForQuantity("acceleration_x", stations[1], "CH5")};
+  ident::SubstructureParameters truth{session.rig.legs[0].support.kr.value(), session.rig.damping.alpha,
+                                      session.rig.damping.beta};
+  ident::SubstructureRecord record(std::uint64_t seed, double noisePct = 0.0) const {
+    ident::SyntheticRecordOptions o;
+    o.seed = seed;
+    o.noisePercent = noisePct;
+    return ident::synthesizeRecord(model, s, 0, 0.428, internal, o);
+  }
+};
+
+}  // namespace spud::test

@@ -1,0 +1,147 @@
+// Issue 6: the reduced substructure, the objectives and identification on noise-free
+// synthetic records made by the complete structural model.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <iostream>
+#include <numbers>
+
+#include "core/analysis/newmark.h"
+#include "core/analysis/substructure.h"
+#include "core/dsp/fft.h"
+#include "core/util/error.h"
+#include "ident_fixture.h"
+#include "support/expect_close.h"
+
+using namespace spud;
+using namespace spud::ident;
+
+namespace {
+const test::LowerLegCase& lab() {
+  static const test::LowerLegCase c;
+  return c;
+}
+}  // namespace
+
+TEST(ReducedSubstructure, EqualsTheFullSubstructureTransfer) {
+  const auto& c = lab();
+  const Substructure full = Substructure::onLeg(c.model, c.s, 0, 0.0, 0.428);
+  const ReducedSubstructure all(c.model, 0, 0.428, c.internal, -1), kept(c.model, 0, 0.428, c.internal, 12);
+  Eigen::VectorXd w(4);
+  w << 2 * M_PI * 200, 2 * M_PI * 350, 2 * M_PI * 500, 2 * M_PI * 516;
+  std::vector<Eigen::MatrixXcd> Ta, Tk;
+  all.transfer(c.truth, w, Ta);
+  kept.transfer(c.truth, w, Tk);
+  // The full substructure's interface columns are in its own DOF order; compare through
+  // the interface node's u, v, theta selectors.
+  for (Eigen::Index k = 0; k < w.size(); ++k) {
+    const Eigen::MatrixXcd Tf = substructureTransfer(c.model, full, c.internal, w[k]);
+    Eigen::MatrixXcd TfOrdered(Tf.rows(), 3);
+    const int node = c.model.nodeAt(Location::onLeg(0, 0.428));
+    for (int comp = 0; comp < 3; ++comp) {
+      const int dof = c.model.nodes()[node].dof[comp][0].dof;
+      const auto it = std::find(full.interfaceDofs().begin(), full.interfaceDofs().end(), dof);
+      TfOrdered.col(comp) = Tf.col(it - full.interfaceDofs().begin());
+    }
+    // All modes: equal up to the eigenvectors' rounding (stiffness spread ~1e10).
+    EXPECT_LT((Ta[k] - TfOrdered).norm(), 1e-5 * TfOrdered.norm()) << w[k];
+    if (w[k] <= 2 * M_PI * 500) {
+      EXPECT_LT((Tk[k] - TfOrdered).norm(), 1e-3 * TfOrdered.norm()) << w[k];
+    }
+  }
+  // Changing kr changes only the pivot term: compare a second kr against a rebuilt model.
+  RigSpec rig = c.session.rig;
+  rig.legs[0].support.kr = 900.0;
+  const FrameModel m2 = buildFrameModel(rig, c.stations);
+  const ReducedSubstructure r2(m2, 0, 0.428, c.internal, -1);
+  SubstructureParameters p = c.truth;
+  p.supportKr = 900.0;
+  EXPECT_TRUE(test::relClose(all.frequenciesHz(p)[0], r2.frequenciesHz(p)[0], 1e-9));
+}
+
+TEST(Objectives, NoiseFreeRecordsFitExactlyAtTheTruth) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = c.record(3);
+  ObjectiveOptions o;
+  o.skipSeconds = 0.6;  // > 5 decay time constants (0.09 s) of the 516 Hz mode
+  const TimeDomainObjective t(model, rec, o);
+  const Eigen::VectorXd r = t.residuals(c.truth);
+  const double relRms = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+  std::cout << "[objectives] time-domain residual RMS at the truth, relative to the signal: " << relRms << "\n";
+  EXPECT_LT(relRms, 2e-3);
+  SubstructureParameters off = c.truth;
+  off.supportKr *= 1.05;
+  EXPECT_GT(t.fitness(c.truth), 1.5 * t.fitness(off));
+  const FrequencyDomainObjective f(model, rec, o);
+  EXPECT_GT(f.fitness(c.truth), f.fitness(off));
+}
+
+TEST(Objectives, PlainNewmarkAtTheDataStepIsBiasedTheExactModelIsNot) {
+  // Trap (1) of issue 6: at 0.5 ms, Newmark lowers the ~500 Hz mode by ~16-20%, so its
+  // in-band response differs strongly from the exact band-limited model.
+  const auto& c = lab();
+  const SubstructureRecord rec = c.record(5);
+  const Substructure full = Substructure::onLeg(c.model, c.s, 0, 0.0, 0.428);
+  Eigen::MatrixXd aj(full.nj(), rec.interface.cols());
+  const int node = c.model.nodeAt(Location::onLeg(0, 0.428));
+  for (int comp = 0; comp < 3; ++comp) {
+    const int dof = c.model.nodes()[node].dof[comp][0].dof;
+    const auto it = std::find(full.interfaceDofs().begin(), full.interfaceDofs().end(), dof);
+    aj.row(it - full.interfaceDofs().begin()) = rec.interface.row(comp);
+  }
+  const Eigen::MatrixXd y = evaluateOutputs(c.model, full, c.internal, runSubstructure(full, aj, 1.0 / rec.sampleRate));
+  // Compare in band, after the start transient.
+  auto bandRms = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXcd X = dsp::rfft(x.segment(800, 3200));
+    for (Eigen::Index k = 0; k < X.size(); ++k) {
+      const double f = k * rec.sampleRate / 3200.0;
+      if (f < 200 || f > 500) X[k] = 0;
+    }
+    return dsp::irfft(X, 3200);
+  };
+  const Eigen::VectorXd exact = bandRms(rec.internal.row(1).transpose()), newmark = bandRms(y.row(1).transpose());
+  const double err = (newmark - exact).norm() / exact.norm();
+  std::cout << "[objectives] plain Newmark at 0.5 ms vs exact, in-band RMS difference: " << err << "\n";
+  EXPECT_GT(err, 0.1);
+}
+
+TEST(Identification, NoiseFreeRecordRecoversSupportKrInBothDomains) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = c.record(7);
+  const std::vector<Unknown> unk = {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}, {"beta", 0.0, 2e-5}};
+  IdentifyOptions o;
+  // The unknown initial state decays like exp(-t / 0.093 s): after 1 s it is 2e-5 of the
+  // response, below what a 0.5% test can see (after 0.6 s it is still 0.16%).
+  o.objective.skipSeconds = 1.0;
+  o.ga.runs = 6;  // a reduced budget for the test (the study: 15 x 100 generations)
+  o.ga.generations = 40;
+  o.ga.seed = 11;
+  for (Domain d : {Domain::Time, Domain::Frequency}) {
+    o.domain = d;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RecordIdentification r = identifyRecord(model, rec, c.truth, unk, o);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double err = std::abs(r.parameters.supportKr - c.truth.supportKr) / c.truth.supportKr;
+    std::cout << "[identify] " << (d == Domain::Time ? "time" : "frequency") << ": support_kr " << r.parameters.supportKr
+              << " (truth " << c.truth.supportKr << ", error " << 100 * err << "%), alpha " << r.parameters.alpha << ", beta "
+              << r.parameters.beta << ", " << r.evaluations << " evaluations in " << secs << " s, SE(kr) "
+              << r.stdErrors.at("support_kr") << "\n";
+    EXPECT_LT(err, 0.005);
+  }
+}
+
+TEST(Identification, BadInputIsRefusedBeforeAnyComputation) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  SubstructureRecord rec = c.record(1);
+  IdentifyOptions o;
+  EXPECT_THROW(identifyRecord(model, rec, c.truth, {{"support_kr", 500.0, 400.0}}, o), InputError);
+  EXPECT_THROW(identifyRecord(model, rec, c.truth, {{"fixity", 1.0, 2.0}}, o), InputError);
+  o.objective.bandHighHz = 1500.0;
+  EXPECT_THROW(identifyRecord(model, rec, c.truth, {{"support_kr", 275.0, 1100.0}}, o), InputError);
+  o.objective.bandHighHz = 500.0;
+  o.objective.samples = 8192;
+  EXPECT_THROW(identifyRecord(model, rec, c.truth, {{"support_kr", 275.0, 1100.0}}, o), InputError);
+}
