@@ -1,18 +1,23 @@
 // spudlab-cli calibrate springs|legs FILE [...] [--json]: the static-test calibrations of
 // thesis 5.2.1 (spring supports, eq. 5.1) and 5.2.2 (leg sway stiffness), with standard
-// errors, residuals, lack-of-fit tests and warnings. `calibrate model` (updating the rig
-// to the measured stiffness and frequencies) needs the structural model and is not here
-// yet.
+// errors, residuals, lack-of-fit tests and warnings. `calibrate model SESSION` updates
+// chosen rig parameters to the measured sway stiffness and natural frequencies
+// (calibration/model) and writes the calibrated rig back as a new session revision.
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <ostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/cli/command_registry.h"
+#include "calibration/model/model_calibration.h"
+#include "calibration/model/session_calibration.h"
 #include "calibration/static/leg_calibration.h"
 #include "calibration/static/spring_calibration.h"
 #include "calibration/static/table_check.h"
+#include "core/session/session.h"
 #include "core/util/error.h"
 
 namespace {
@@ -172,15 +177,103 @@ int runLegs(const cli::CliArgs& a, std::ostream& out) {
   return 0;
 }
 
-int runCalibrate(const cli::CliArgs& a, std::ostream& out, std::ostream&) {
-  if (a.positionals().empty()) throw cli::UsageError{"calibrate needs a subcommand: springs, legs (model: not yet)"};
+// calibrate model SESSION: measured values from the options, else from the session's
+// static/legs.csv (the chosen sway estimate) and impact records; --dry-run writes nothing.
+int runModel(const cli::CliArgs& a, std::ostream& out, std::ostream& err) {
+  if (a.positionals().size() != 2) throw cli::UsageError{"calibrate model needs exactly one SESSION (folder or session.json)"};
+  const Session s = readSession(a.positionals()[1]);
+  ModelCalibrationOptions o;
+  o.parameters = parseRigParameters(a.option("parameters", "joint_kr"), "--parameters");
+  o.context.supportLeg = static_cast<int>(a.integer("support-leg", s.identification ? s.identification->substructure.leg : 0));
+  o.modelRelativeError = a.number("model-error", 0.0);
+  o.maxRelativeStdError = a.number("max-rel-se", 0.5);
+  if (const auto init = a.option("initial")) {
+    // name=value,... for some of the parameters; the others start from the rig.
+    for (RigParameter p : o.parameters) o.initial.push_back(parameterValue(s.rig, p, o.context));
+    std::stringstream ss(*init);
+    for (std::string item; std::getline(ss, item, ',');) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) throw InputError("--initial", "'" + item + "' is not NAME=VALUE");
+      const auto ps = parseRigParameters(item.substr(0, eq), "--initial");
+      const auto it = std::find(o.parameters.begin(), o.parameters.end(), ps.front());
+      if (it == o.parameters.end()) throw InputError("--initial", "'" + item.substr(0, eq) + "' is not in --parameters");
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str() + eq + 1, &end);
+      if (end == item.c_str() + eq + 1 || *end != '\0') throw InputError("--initial", "'" + item + "': the value is not a number");
+      o.initial[static_cast<std::size_t>(it - o.parameters.begin())] = v;
+    }
+  }
+
+  SessionMeasurementOptions so;
+  so.useLegs = !a.option("sway") && !a.flag("no-static");
+  so.useImpact = !a.option("frequency") && !a.flag("no-impact");
+  SessionMeasurements sm = measurementsFromSession(s, so);
+  CalibrationMeasurements& m = sm.measurements;
+  if (const auto sway = a.option("sway")) {
+    const MeasuredText t = parseMeasured(*sway, "--sway", false);
+    m.sway = SwayMeasurement{t.value, t.stdError, "--sway"};
+  }
+  if (const auto f = a.option("frequency")) m.frequencies = parseFrequencies(*f, "--frequency");
+  if (m.count() == 0)
+    throw InputError(s.folder.string(), "no measurement: the session has no static_tests.legs or impact_tests; give "
+                                        "--sway N_PER_M+-SE and/or --frequency HZ+-SE[@mode],...");
+
+  ModelCalibration c;
+  try {
+    c = calibrateModel(s.rig, m, o);
+  } catch (const UnidentifiableError& e) {
+    if (!a.flag("json")) throw;
+    ordered_json j{{"session", s.folder.string()}, {"refused", true}, {"message", e.what()},
+                   {"identifiability", identifiabilityJson(e.report())}, {"written", false}};
+    out << j.dump(2) << "\n";
+    err << e.what() << "\n";
+    return 1;
+  }
+  ordered_json report = calibrationJson(c);
+  report["measurement_notes"] = sm.notes;
+  for (const auto& w : sm.warnings) report["warnings"].push_back(w);
+  ordered_json j;
+  j["session"] = s.folder.string();
+  j["refused"] = false;
+  for (auto it = report.begin(); it != report.end(); ++it) j[it.key()] = it.value();
+  if (a.flag("dry-run")) {
+    j["written"] = false;
+  } else {
+    const RevisionWritten w = writeCalibratedRevision(s, c, report);
+    j["written"] = true;
+    j["revision"] = w.revision;
+    j["manifest"] = w.manifest.string();
+    j["previous_revision"] = w.previous.string();
+  }
+
+  if (a.flag("json")) {
+    out << j.dump(2) << "\n";
+    return 0;
+  }
+  out << "Model calibration of " << s.folder.string() << "\n";
+  for (const auto& p : c.parameters)
+    out << "  " << p.name << " = " << fmt("%.6g +- %.3g", p.value, p.stdError) << " " << p.unit
+        << fmt(" (start %.6g; 95%%: %.6g", p.initial, p.lower95) << fmt(" .. %.6g)", p.upper95) << "\n";
+  for (const auto& r : c.residuals)
+    out << "  " << r.quantity << ": measured " << fmt("%.6g +- %.3g", r.measured, r.uncertainty) << " " << r.unit
+        << fmt(", model %.6g -> %.6g", r.before, r.after) << fmt(" (%.2f -> %.2f u)", r.normalizedBefore(), r.normalizedAfter())
+        << "\n";
+  out << "  condition number " << fmt("%.3g", c.after.conditionNumber) << ", chi2 " << fmt("%.3g -> %.3g", c.chi2Before, c.chi2After)
+      << " on " << c.dof << " dof\n";
+  if (j["written"].get<bool>())
+    out << "  written: revision " << j["revision"].get<int>() << " (the previous manifest is kept as "
+        << j["previous_revision"].get<std::string>() << ")\n";
+  for (const auto& w : j["warnings"]) out << "warning: " << w.get<std::string>() << "\n";
+  return 0;
+}
+
+int runCalibrate(const cli::CliArgs& a, std::ostream& out, std::ostream& err) {
+  if (a.positionals().empty()) throw cli::UsageError{"calibrate needs a subcommand: springs, legs or model"};
   const std::string& sub = a.positionals()[0];
   if (sub == "springs") return runSprings(a, out);
   if (sub == "legs") return runLegs(a, out);
-  if (sub == "model")
-    throw cli::UsageError{"calibrate model is not available yet: it needs the structural model (core/model, "
-                          "core/analysis)"};
-  throw cli::UsageError{"unknown calibrate subcommand '" + sub + "' (expected springs or legs)"};
+  if (sub == "model") return runModel(a, out, err);
+  throw cli::UsageError{"unknown calibrate subcommand '" + sub + "' (expected springs, legs or model)"};
 }
 
 const bool registered = spud::cli::registerCommand(
@@ -188,9 +281,14 @@ const bool registered = spud::cli::registerCommand(
      "calibrate springs FILE [--half-length 0.065] [--offset] [--cubic] [--loss none|huber|cauchy] "
      "[--loss-scale Nm] [--printed PRINTED_K.csv] [--json]\n"
      "       spudlab-cli calibrate legs FILE [--gravity 9.81] [--loss huber|cauchy] [--choose origin|offset|robust] "
-     "[--reference N_PER_M] [--json]",
-     {"json", "offset", "cubic"},
-     {"half-length", "loss", "loss-scale", "printed", "gravity", "choose", "reference"},
+     "[--reference N_PER_M] [--json]\n"
+     "       spudlab-cli calibrate model SESSION [--parameters joint_kr|leg_EI_scale,joint_kr,joint_hull_kr,"
+     "joint_support_kr,hull_mass,support_kr,support_kr_scale] [--sway N_PER_M+-SE] [--frequency HZ+-SE[@mode],...] "
+     "[--initial NAME=VALUE,...] [--support-leg N] [--model-error REL] [--max-rel-se 0.5] [--no-static] [--no-impact] "
+     "[--dry-run] [--json]",
+     {"json", "offset", "cubic", "dry-run", "no-static", "no-impact"},
+     {"half-length", "loss", "loss-scale", "printed", "gravity", "choose", "reference", "parameters", "sway",
+      "frequency", "initial", "support-leg", "model-error", "max-rel-se"},
      &runCalibrate});
 
 }  // namespace
