@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
@@ -77,14 +78,31 @@ class Forward {
     return r;
   }
 
-  // d r / d x by central differences.
+  // d r / d x by central differences; one-sided where one side cannot be evaluated (a
+  // step into buckling or a singular model next to a usable point).
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& x, const std::vector<Target>& t) const {
     Eigen::MatrixXd J(static_cast<Eigen::Index>(t.size()), x.size());
+    std::optional<Eigen::VectorXd> r0;
     for (Eigen::Index j = 0; j < x.size(); ++j) {
       Eigen::VectorXd xp = x, xm = x;
       xp[j] += kJacobianStep;
       xm[j] -= kJacobianStep;
-      J.col(j) = (residuals(xp, t) - residuals(xm, t)) / (2.0 * kJacobianStep);
+      std::optional<Eigen::VectorXd> rp, rm;
+      try {
+        rp = residuals(xp, t);
+      } catch (const Error&) {
+      }
+      try {
+        rm = residuals(xm, t);
+      } catch (const Error&) {
+      }
+      if (rp && rm) {
+        J.col(j) = (*rp - *rm) / (2.0 * kJacobianStep);
+        continue;
+      }
+      if (!rp && !rm) throw NumericalError("model calibration: the model cannot be evaluated next to the current parameters");
+      if (!r0) r0 = residuals(x, t);
+      J.col(j) = rp ? (*rp - *r0) / kJacobianStep : (*r0 - *rm) / kJacobianStep;
     }
     return J;
   }
@@ -453,7 +471,9 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   problem.AddResidualBlock(new CalibrationCost(f, pr.targets), nullptr, x.data());
-  const double span = std::log(1e6);  // ln p stays within a factor 1e6 of the start
+  // ln p stays within a factor 1e4 of the start: a joint 1e4 times its 6 EI / L start is
+  // rigid for every purpose, and the matrices stay well conditioned.
+  const double span = std::log(1e4);
   for (int k = 0; k < p; ++k) {
     problem.SetParameterLowerBound(x.data(), k, pr.x0[k] - span);
     problem.SetParameterUpperBound(x.data(), k, pr.x0[k] + span);
@@ -479,7 +499,7 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
   for (int k = 0; k < p; ++k)
     if (std::abs(xs[k] - pr.x0[k]) > 0.999 * span)
       c.warnings.push_back(std::string(toString(o.parameters[static_cast<std::size_t>(k)])) +
-                           " ran to its bound (a factor 1e6 from the start): the data push it to a limit");
+                           " ran to its bound (a factor 1e4 from the start): the data push it to a limit");
   c.after = analyse(f, xs, pr.targets, f.jacobian(xs, pr.targets), o);
   if (!c.after.identifiable())
     throw UnidentifiableError(joinMessages("at the fitted values the measurements do not determine the parameters "
