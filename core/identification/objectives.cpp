@@ -120,7 +120,10 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
     throw InputError(rec.label, "after skip_seconds the record holds " + std::to_string(n - first) +
                                     " samples, less than one spectral segment of " + std::to_string(opt.segment));
   if (opt.nfft < opt.segment) throw InputError(rec.label, "the FFT length must not be shorter than the segment");
-  const Eigen::Index no = rec.internal.rows(), nc = 3 + no;
+  if (opt.instrumentalVariable && rec.force.size() == 0)
+    throw InputError(rec.label, "the instrumental-variable fit needs the hull force channel, and this record has none");
+  const bool iv = opt.instrumentalVariable;
+  const Eigen::Index no = rec.internal.rows(), nc = 3 + no + (iv ? 1 : 0);
   const double df = fs / static_cast<double>(opt.nfft);
   const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(opt.bandLowHz / df)),
                      kHi = static_cast<Eigen::Index>(std::floor(opt.bandHighHz / df));
@@ -132,7 +135,9 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   Eigen::MatrixXcd X(b - a + 1, nc);
   for (Eigen::Index s = first; s + opt.segment <= n; s += opt.segment / 2, ++segments) {
     for (Eigen::Index c = 0; c < nc; ++c) {
-      const Eigen::VectorXd x = (c < 3 ? rec.interface.row(c) : rec.internal.row(c - 3)).segment(s, opt.segment).transpose();
+      const Eigen::VectorXd x = c < 3 ? Eigen::VectorXd(rec.interface.row(c).segment(s, opt.segment).transpose())
+                                : c < 3 + no ? Eigen::VectorXd(rec.internal.row(c - 3).segment(s, opt.segment).transpose())
+                                             : Eigen::VectorXd(rec.force.segment(s, opt.segment));
       X.col(c) = dsp::rfft(x.cwiseProduct(w), opt.nfft).segment(a, b - a + 1);
     }
     for (Eigen::Index k = 0; k <= b - a; ++k) S[static_cast<size_t>(k)] += X.row(k).transpose() * X.row(k).conjugate();
@@ -149,13 +154,21 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   for (Eigen::Index k = kLo; k <= kHi; ++k) {
     const Eigen::MatrixXcd& m = S[static_cast<size_t>(k - a)];
     Saa_.push_back(m.topLeftCorner(3, 3));
-    Syy_.push_back(m.bottomRightCorner(no, no));
+    Syy_.push_back(m.block(3, 3, no, no));
+    if (iv) {
+      Saf_.push_back(m.block(0, nc - 1, 3, 1));
+      Syf_.push_back(m.block(3, nc - 1, no, 1));
+    }
   }
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
   Eigen::VectorXd ms(no);
   for (Eigen::Index i = 0; i < no; ++i) ms[i] = rec.internal.row(i).segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
   weight_ = (ms * ms.transpose()).cwiseSqrt().cwiseInverse();
+  if (iv) {
+    const double mf = rec.force.segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
+    ivWeight_ = (ms * mf).cwiseSqrt().cwiseInverse();
+  }
   if (no != model.outputCount())
     throw InputError(rec.label, "the record has " + std::to_string(no) + " internal channels, the model " + std::to_string(model.outputCount()));
 }
@@ -164,6 +177,12 @@ Eigen::VectorXd FrequencyDomainObjective::residuals(const SubstructureParameters
   std::vector<Eigen::MatrixXcd> T;
   model_.transfer(p, omega_, T);
   const Eigen::Index no = weight_.rows(), pairs = no * (no + 1) / 2;
+  if (!Saf_.empty()) {  // instrumental variable: S_yf = T S_af
+    Eigen::VectorXd r(static_cast<Eigen::Index>(T.size()) * no);
+    for (size_t k = 0; k < T.size(); ++k)
+      r.segment(static_cast<Eigen::Index>(k) * no, no) = (Syf_[k] - T[k] * Saf_[k]).cwiseAbs().cwiseProduct(ivWeight_);
+    return r;
+  }
   Eigen::VectorXd r(static_cast<Eigen::Index>(T.size()) * pairs);
   Eigen::Index idx = 0;
   for (size_t k = 0; k < T.size(); ++k) {

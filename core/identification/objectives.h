@@ -22,6 +22,11 @@ struct ObjectiveOptions {
   // averaged over the record after `skipSeconds`, Parzen-smoothed over `parzenLines`.
   Eigen::Index segment = 2048, nfft = 16384;
   int parzenLines = 8;
+  // Frequency domain against errors in variables (issue 6, trap 3): fit the cross-spectra
+  // with the hull force, S_yf = T S_af, instead of S_yy = T S_aa T^H. Noise on the
+  // interface and internal channels that is uncorrelated with the force drops out in
+  // expectation. Needs the record's force channel.
+  bool instrumentalVariable = false;
 };
 
 // Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
@@ -67,7 +72,9 @@ class FrequencyDomainObjective {
   ObjectiveOptions opt_;
   Eigen::VectorXd omega_, freqHz_;
   std::vector<Eigen::MatrixXcd> Saa_, Syy_;  // per band line: interface (3x3) and output cross-PSD
+  std::vector<Eigen::VectorXcd> Saf_, Syf_;  // per band line: cross-PSD with the force (IV form)
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
+  Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])
 };
 
 }  // namespace spud::ident

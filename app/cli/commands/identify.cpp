@@ -140,6 +140,12 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   opt.objective.bandHighHz = id.bandHighHz;
   opt.objective.samples = id.samples;
   opt.objective.skipSeconds = id.skipSeconds;
+  if (const auto iv = args.option("instrument")) {
+    if (*iv != "force") throw UsageError{"--instrument: only 'force' (the hull force channel) is available"};
+    if (plan.force < 0) throw InputError("session.json channels", "--instrument force needs a force channel");
+    if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
+    opt.objective.instrumentalVariable = true;
+  }
   opt.ga.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   opt.ga.runs = static_cast<int>(args.integer("runs", opt.ga.runs));
   opt.ga.generations = static_cast<int>(args.integer("generations", opt.ga.generations));
@@ -213,8 +219,8 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--progress] [--json]",
-     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations"}, &runIdentify});
+     "[--runs N] [--generations N] [--instrument force] [--progress] [--json]",
+     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument"}, &runIdentify});
 
 }  // namespace
 }  // namespace spud::cli

@@ -87,7 +87,7 @@ TEST(CalibrateCli, BadStaticFileExitsWithFileLineColumn) {
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(slurp(d / "err.txt").find("springs.csv line 3 column 3 (d1_mm): 'abc' is not a number"), std::string::npos)
       << slurp(d / "err.txt");
-  EXPECT_EQ(cli("calibrate model x").rc, 2);  // not available yet: a usage error
+  EXPECT_EQ(cli("calibrate model x").rc, 1);  // a session folder that does not exist: bad input
 }
 
 TEST(ImpactCli, PlainCsvGivesModesAndHits) {

@@ -1,0 +1,65 @@
+// Identification inner loop (issues 6 and 11): one fitness evaluation of the 1:210 lower-leg
+// substructure in each domain, on a synthetic record made by the complete model.
+//   BM_ReducedTransfer200to500     transfer functions on the 2458 lines of 200-500 Hz at 0.122 Hz
+//   BM_TimeDomainFitness           eq. 3.5 on 4096 samples (all 4096 lines, two 8192-point FFT passes per output)
+//   BM_FrequencyDomainFitness      eq. 4.1 on 2458 lines (T S_aa T^H per line)
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "core/identification/objectives.h"
+#include "core/identification/synthetic_record.h"
+#include "core/model/builtin_rigs.h"
+
+using namespace spud;
+using namespace spud::ident;
+
+namespace {
+
+struct Setup {
+  Session session = builtinSession("lab-1to210");
+  std::vector<Location> stations{Location::onLeg(0, 0.143), Location::onLeg(0, 0.286), Location::onLeg(0, 0.428)};
+  FrameModel model = buildFrameModel(session.rig, stations);
+  StructuralMatrices s = structuralMatrices(model);
+  std::vector<OutputSpec> internal{outputForQuantity("acceleration_x", stations[0], "CH6"),
+                                   outputForQuantity("acceleration_x", stations[1], "CH5")};
+  ReducedSubstructure reduced{model, 0, 0.428, internal};
+  SubstructureRecord record = synthesizeRecord(model, s, 0, 0.428, internal, SyntheticRecordOptions{});
+  SubstructureParameters p{600.0, 0.5, 2e-6};
+};
+
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+void BM_ReducedTransfer200to500(benchmark::State& state) {
+  const Setup& s = setup();
+  const double df = 2000.0 / 16384.0;
+  const Eigen::Index lines = static_cast<Eigen::Index>(300.0 / df) + 1;
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(lines, 200.0, 200.0 + (lines - 1) * df) * (2 * std::numbers::pi);
+  std::vector<Eigen::MatrixXcd> T;
+  for (auto _ : state) {
+    s.reduced.transfer(s.p, w, T);
+    benchmark::DoNotOptimize(T.data());
+  }
+  state.counters["basis"] = static_cast<double>(s.reduced.basisSize());
+  state.counters["lines"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_ReducedTransfer200to500)->Unit(benchmark::kMicrosecond);
+
+void BM_TimeDomainFitness(benchmark::State& state) {
+  const Setup& s = setup();
+  const TimeDomainObjective obj(s.reduced, s.record, ObjectiveOptions{});
+  for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
+}
+BENCHMARK(BM_TimeDomainFitness)->Unit(benchmark::kMicrosecond);
+
+void BM_FrequencyDomainFitness(benchmark::State& state) {
+  const Setup& s = setup();
+  const FrequencyDomainObjective obj(s.reduced, s.record, ObjectiveOptions{});
+  for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
+}
+BENCHMARK(BM_FrequencyDomainFitness)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
