@@ -1,1 +1,6 @@
+# Front ends. spudlab_plot (QtGui only: QPainter into QImage/QPdfWriter) is shared by the
+# headless spudlab-cli and the Qt Widgets application, so a plot drawn by the CLI and in
+# a window comes from the same code.
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+add_subdirectory(plot)
 add_subdirectory(cli)

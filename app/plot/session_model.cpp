@@ -1,0 +1,15 @@
+#include "app/plot/session_model.h"
+
+namespace spud::plot {
+
+std::vector<Location> sessionStations(const Session& s) {
+  std::vector<Location> st;
+  for (const ChannelSpec& c : s.channels) st.push_back(c.at);
+  if (s.identification)
+    st.push_back(Location::onLeg(s.identification->substructure.leg, s.identification->substructure.interfaceHeight));
+  return st;
+}
+
+FrameModel buildSessionModel(const Session& s) { return buildFrameModel(s.rig, sessionStations(s)); }
+
+}  // namespace spud::plot

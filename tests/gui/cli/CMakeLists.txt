@@ -1,0 +1,5 @@
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+spudlab_test(gui_cli_plot_test SOURCES cli_plot_test.cpp
+  LIBS Qt6::Gui LABELS "gui;cli" ENV "QT_QPA_PLATFORM=offscreen")
+target_include_directories(gui_cli_plot_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_dependencies(gui_cli_plot_test spudlab-cli)
