@@ -4,3 +4,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 add_subdirectory(plot)
 add_subdirectory(cli)
+option(SPUDLAB_BUILD_GUI "Build the Qt Widgets desktop application (spudlab)" ON)
+if(SPUDLAB_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,37 @@
+// spudlab: the SpudLab desktop application.
+//   spudlab [SESSION_FOLDER]
+//   spudlab --screenshots DIR [--scope CSV] [SESSION_FOLDER]   (pictures of every page)
+#include <QApplication>
+#include <QCommandLineParser>
+
+#include "app/gui/main_window.h"
+#include "app/gui/screenshot_tour.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SpudLab");
+  QApplication::setApplicationName("spudlab");
+  QApplication::setApplicationVersion(SPUDLAB_VERSION);
+  QCommandLineParser cli;
+  cli.setApplicationDescription("SpudLab: support fixity of jack-up model tests");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("session", "session folder or session.json to open");
+  QCommandLineOption shots("screenshots", "save a picture of each page into DIR and quit", "DIR");
+  QCommandLineOption scope("scope", "scope CSV to import for the Import page picture", "CSV");
+  cli.addOption(shots);
+  cli.addOption(scope);
+  cli.process(app);
+
+  spud::gui::MainWindow w;
+  const bool tour = cli.isSet(shots);
+  w.setInteractive(!tour);
+  if (!cli.positionalArguments().isEmpty() && !w.openSession(cli.positionalArguments().front()) && tour) return 1;
+  w.show();
+  if (tour) {
+    auto* t = new spud::gui::ScreenshotTour(&w, cli.value(shots), cli.value(scope));
+    QObject::connect(t, &spud::gui::ScreenshotTour::done, &app, &QApplication::exit);
+    t->start();
+  }
+  return app.exec();
+}

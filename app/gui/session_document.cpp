@@ -1,0 +1,65 @@
+#include "app/gui/session_document.h"
+
+#include <QDir>
+
+#include "app/gui/rig_edit_command.h"
+#include "core/model/builtin_rigs.h"
+#include "core/util/error.h"
+
+namespace spud::gui {
+
+SessionDocument::SessionDocument(QObject* parent) : QObject(parent) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool) { emit modifiedChanged(isModified()); });
+}
+
+QString SessionDocument::folder() const { return QString::fromStdString(session_.folder.string()); }
+
+void SessionDocument::open(const QString& folderOrManifest) {
+  Session s = readSession(folderOrManifest.toStdString());
+  session_ = std::move(s);
+  undo_.clear();
+  modifiedOutsideUndo_ = false;
+  emit sessionReplaced();
+  emit modifiedChanged(false);
+}
+
+void SessionDocument::newFromTemplate(const std::string& builtinName) {
+  session_ = builtinSession(builtinName);
+  session_.folder.clear();
+  undo_.clear();
+  modifiedOutsideUndo_ = true;  // never saved
+  emit sessionReplaced();
+  emit modifiedChanged(true);
+}
+
+void SessionDocument::save() {
+  if (session_.folder.empty()) throw Error("this session has no folder yet: use Save As");
+  writeSession(session_, session_.folder);
+  undo_.setClean();
+  modifiedOutsideUndo_ = false;
+  emit saved(folder());
+  emit modifiedChanged(false);
+}
+
+void SessionDocument::saveAs(const QString& folder) {
+  const std::filesystem::path f = QDir::cleanPath(folder).toStdString();
+  writeSession(session_, f);
+  session_.folder = f;
+  // The manifest as written becomes the base of the next read-modify-write.
+  session_ = readSession(f);
+  undo_.setClean();
+  modifiedOutsideUndo_ = false;
+  emit saved(this->folder());
+  emit modifiedChanged(false);
+}
+
+void SessionDocument::setRig(const RigSpec& rig, const QString& what) {
+  undo_.push(new RigEditCommand(this, session_.rig, rig, what));
+}
+
+void SessionDocument::applyRig(const RigSpec& rig) {
+  session_.rig = rig;
+  emit rigChanged();
+}
+
+}  // namespace spud::gui

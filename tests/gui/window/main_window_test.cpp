@@ -1,0 +1,151 @@
+// The main window under the offscreen platform (Qt Test): opens the bundled default
+// session and walks every page; rig edits are undoable and bad values refused with the
+// field named; excitation generation and scope import run in background jobs and fill
+// their pages; Save As writes a session that reads back.
+#include <QApplication>
+#include <QDir>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "app/gui/background_job.h"
+#include "app/gui/excitation_page.h"
+#include "app/gui/import_page.h"
+#include "app/gui/main_window.h"
+#include "app/gui/modes_page.h"
+#include "app/gui/plot_widget.h"
+#include "app/gui/rig_page.h"
+#include "app/gui/session_document.h"
+#include "app/gui/session_page.h"
+#include "pixel_stats.h"
+
+using spud::gui::MainWindow;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private:
+  QString defaultSession() const { return QString(SPUDLAB_RESOURCE_DIR) + "/sessions/default"; }
+  QString scopeCsv() const { return QString(SPUDLAB_TEST_DATA_DIR) + "/scope/keysight-overflow-markers.csv"; }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);  // recent sessions go to a test settings file
+    QApplication::setOrganizationName("SpudLabTest");
+  }
+
+  void opensDefaultSessionAndWalksEveryPage() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY2(w.openSession(defaultSession()), qPrintable(w.lastError()));
+    QCOMPARE(QString::fromStdString(w.document()->session().name).left(5), QString("1:210"));
+    QVERIFY(!w.document()->isModified());
+    w.resize(1200, 800);
+    w.show();
+    QCOMPARE(w.pageNames(), QStringList({"Session", "Rig", "Excitation", "Import", "Modes"}));
+    for (int i = 0; i < w.pageCount(); ++i) {
+      w.showPage(i);
+      QCOMPARE(w.currentPage(), i);
+      QVERIFY(w.page(i)->isVisible());
+      const QImage shot = w.grab().toImage();
+      QCOMPARE(shot.size(), w.size() * shot.devicePixelRatio());
+      QVERIFY2(spud::test::darkPixels(shot, shot.rect()) > 500, qPrintable(w.pageNames()[i]));
+    }
+    // The channel table of the Session page lists the seven channels.
+    auto* channels = w.sessionPage()->findChild<QTableWidget*>("channelTable");
+    QVERIFY(channels);
+    QCOMPARE(channels->rowCount(), 7);
+    // The rig drawing and the modes are there.
+    QVERIFY(w.rigPage()->drawing()->figure());
+    QTRY_VERIFY_WITH_TIMEOUT(w.modesPage()->modeCount() > 0, 20000);
+    QVERIFY(w.modesPage()->table()->item(0, 1)->text().toDouble() > 0);
+    QVERIFY(w.modesPage()->shapePlot()->figure());
+  }
+
+  void rigEditsAreUndoableAndBadValuesRefused() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    QTableWidget* legs = w.rigPage()->legTable();
+    QCOMPARE(legs->rowCount(), 2);
+    const int krColumn = 11;
+    QCOMPARE(*w.document()->session().rig.legs[0].support.kr, 550.0);
+    legs->item(0, krColumn)->setText("600");
+    QCOMPARE(*w.document()->session().rig.legs[0].support.kr, 600.0);
+    QVERIFY(w.document()->isModified());
+    QCOMPARE(w.document()->undoStack()->count(), 1);
+    // Refused: not a number, and a negative length (validateRig names the field).
+    w.rigPage()->legTable()->item(0, krColumn)->setText("abc");
+    QVERIFY2(w.rigPage()->errorText().contains("rig.legs[0].support.kr"), qPrintable(w.rigPage()->errorText()));
+    QCOMPARE(*w.document()->session().rig.legs[0].support.kr, 600.0);
+    QCOMPARE(w.rigPage()->legTable()->item(0, krColumn)->text(), QString("600"));  // form reverted
+    w.rigPage()->legTable()->item(1, 2)->setText("-1");
+    QVERIFY2(w.rigPage()->errorText().contains("legs[1]"), qPrintable(w.rigPage()->errorText()));
+    QCOMPARE(w.document()->session().rig.legs[1].length, 0.571);
+    w.document()->undoStack()->undo();
+    QCOMPARE(*w.document()->session().rig.legs[0].support.kr, 550.0);
+    QCOMPARE(w.rigPage()->legTable()->item(0, krColumn)->text(), QString("550"));
+    QVERIFY(!w.document()->isModified());
+    w.document()->undoStack()->redo();
+    QCOMPARE(*w.document()->session().rig.legs[0].support.kr, 600.0);
+  }
+
+  void excitationSetIsGeneratedInTheBackgroundAndWritten() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    auto* page = w.excitationPage();
+    QSignalSpy done(page, &spud::gui::ExcitationPage::generationFinished);
+    QSignalSpy progress(page->job(), &spud::gui::BackgroundJob::progress);
+    page->generate();
+    QVERIFY(page->job()->running());
+    QVERIFY(done.wait(30000));
+    QCOMPARE(page->generated().size(), std::size_t(10));
+    QCOMPARE(page->fileList()->count(), 10);
+    QVERIFY(progress.count() >= 1);
+    QVERIFY(page->preview()->figure());
+    QTemporaryDir tmp;
+    QSignalSpy written(page, &spud::gui::ExcitationPage::writeFinished);
+    page->writeTo(tmp.path(), false);
+    QVERIFY(written.wait(30000));
+    QCOMPARE(QDir(tmp.path()).entryList({"*.wav"}).size(), 10);
+    QCOMPARE(QDir(tmp.path()).entryList({"*.json"}).size(), 10);
+  }
+
+  void scopeCsvImportShowsVendorChannelsAndPlots() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    QSignalSpy imported(w.importPage(), &spud::gui::ImportPage::imported);
+    w.importPage()->openFile(scopeCsv());
+    QVERIFY(imported.wait(20000));
+    QVERIFY2(w.importPage()->vendorText().contains("keysight"), qPrintable(w.importPage()->vendorText()));
+    QCOMPARE(w.importPage()->channelTable()->rowCount(), 2);
+    QVERIFY(w.importPage()->plots()->figure());
+    QSignalSpy failed(w.importPage(), &spud::gui::ImportPage::importFailed);
+    w.importPage()->openFile("/nonexistent/file.csv");
+    QVERIFY(failed.wait(20000));
+    QVERIFY(failed.first().first().toString().contains("file.csv"));
+  }
+
+  void saveAsWritesASessionThatReadsBack() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    w.rigPage()->legTable()->item(0, 11)->setText("700");
+    QTemporaryDir tmp;
+    const QString folder = tmp.filePath("copy");
+    QVERIFY2(w.saveSessionAs(folder), qPrintable(w.lastError()));
+    QVERIFY(!w.document()->isModified());
+    MainWindow w2;
+    w2.setInteractive(false);
+    QVERIFY(w2.openSession(folder));
+    QCOMPARE(*w2.document()->session().rig.legs[0].support.kr, 700.0);
+    QCOMPARE(w2.document()->session().channels.size(), std::size_t(7));
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
