@@ -35,7 +35,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   nav_ = new QListWidget;
   nav_->setObjectName("pageList");
-  nav_->setMaximumWidth(170);
+  nav_->setFixedWidth(130);
   stack_ = new QStackedWidget;
   const std::pair<QWidget*, QString> pages[] = {{sessionPage_, tr("Session")},
                                                 {rigPage_, tr("Rig")},
@@ -47,11 +47,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     stack_->addWidget(w);
     nav_->addItem(name);
   }
-  auto* split = new QSplitter;
-  split->addWidget(nav_);
-  split->addWidget(stack_);
-  split->setStretchFactor(1, 1);
-  setCentralWidget(split);
+  auto* central = new QWidget;
+  auto* row = new QHBoxLayout(central);
+  row->setContentsMargins(4, 4, 4, 4);
+  row->addWidget(nav_);
+  row->addWidget(stack_, 1);
+  setCentralWidget(central);
   connect(nav_, &QListWidget::currentRowChanged, stack_, &QStackedWidget::setCurrentIndex);
   nav_->setCurrentRow(0);
 

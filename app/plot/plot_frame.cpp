@@ -32,7 +32,8 @@ void drawFrame(QPainter& p, const QRectF& area, const QRectF& plot, const FrameT
   p.setFont(titleFont());
   double y = area.top() + 8;
   if (!text.title.isEmpty()) {
-    p.drawText(QRectF(plot.left(), y, plot.width(), tf.height()), Qt::AlignLeft | Qt::AlignVCenter, text.title);
+    p.drawText(QRectF(plot.left(), y, area.right() - plot.left() - 4, tf.height()), Qt::AlignLeft | Qt::AlignVCenter,
+               tf.elidedText(text.title, Qt::ElideRight, area.right() - plot.left() - 4));
     y += tf.height() + 6;
   }
   if (!text.note.isEmpty()) {

@@ -64,7 +64,7 @@ void RigFigure::draw(QPainter& p, const QRectF& area) const {
   const double hullHalfW = std::max(0.12 * (xmax - xmin), 0.08 * height);
   const double hullH = 0.05 * height;
   // Data box: frame plus the hull overhang, supports below y = 0, labels on the right.
-  double bx0 = xmin - hullHalfW - (labels_ ? 0.3 : 0.05) * height, bx1 = xmax + hullHalfW + (labels_ ? 0.45 : 0.08) * height;
+  double bx0 = xmin - hullHalfW - 0.05 * height, bx1 = xmax + hullHalfW + (labels_ ? 0.45 : 0.08) * height;
   double by0 = -0.12 * height, by1 = ymax + hullH + 0.06 * height;
 
   // Displacements of the mode shape.
@@ -90,14 +90,36 @@ void RigFigure::draw(QPainter& p, const QRectF& area) const {
   std::vector<QString> yl;
   for (const Tick& t : ytk) yl.push_back(t.label);
   QRectF plot = plotRect(p, area, text, yl);
-  // Equal scales: widen the data box along the axis with room to spare.
-  const double sx = plot.width() / (bx1 - bx0), sy = plot.height() / (by1 - by0);
-  if (sx > sy) {
-    const double w = plot.width() / sy, c = (bx0 + bx1) / 2;
-    bx0 = c - w / 2, bx1 = c + w / 2;
-  } else {
-    const double h = plot.height() / sx, c = (by0 + by1) / 2;
-    by0 = c - h / 2, by1 = c + h / 2;
+  // Equal scales, and room in pixels for the labels left of the legs (lumped masses,
+  // interface) and for the support lines under the ground: widen the data box until the
+  // margins fit (three passes settle it).
+  const QFontMetricsF lfm(labelFont());
+  double leftNeed = 0;
+  if (labels_ && !shape_) {
+    for (const LumpedMass& m : rig.lumpedMasses)
+      leftNeed = std::max(leftNeed, lfm.horizontalAdvance(QString("%1 %2 kg").arg(QString::fromStdString(m.label)).arg(num(m.mass))));
+    if (interface_) leftNeed = std::max(leftNeed, lfm.horizontalAdvance(QString("interface %1 m").arg(num(interface_->interfaceHeight))));
+    leftNeed += 40;
+  }
+  const double bottomNeed = labels_ ? (rig.legs.size() + 1) * lfm.height() + 12 : 0;
+  const double baseX0 = bx0, baseY0 = by0, baseX1 = bx1, baseY1 = by1;
+  double extraLeft = 0, extraBottom = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    bx0 = baseX0 - extraLeft, bx1 = baseX1, by0 = baseY0 - extraBottom, by1 = baseY1;
+    const double sx = plot.width() / (bx1 - bx0), sy = plot.height() / (by1 - by0);
+    if (sx > sy) {
+      const double w = plot.width() / sy, c = (bx0 + bx1) / 2;
+      bx0 = c - w / 2, bx1 = c + w / 2;
+    } else {
+      const double h = plot.height() / sx, c = (by0 + by1) / 2;
+      by0 = c - h / 2, by1 = c + h / 2;
+    }
+    const double scale = plot.width() / (bx1 - bx0);  // px per m, both axes
+    const double haveLeft = (xmin - bx0) * scale, haveBottom = (0.0 - by0) * scale - 0.045 * height * scale;
+    bool ok = true;
+    if (haveLeft < leftNeed) extraLeft += (leftNeed - haveLeft) / scale * 1.05, ok = false;
+    if (haveBottom < bottomNeed) extraBottom += (bottomNeed - haveBottom) / scale * 1.05, ok = false;
+    if (ok) break;
   }
   drawFrame(p, area, plot, text);
   const AxisMap xm(bx0, bx1, plot.left(), plot.right(), false);
@@ -182,18 +204,19 @@ void RigFigure::draw(QPainter& p, const QRectF& area) const {
       drawSpiral(p, base + QPointF(-sym * 1.6, -sym * 0.2), sym * 0.9);
     }
     if (labels_) {
-      QStringList s;
       auto k = [](const std::optional<double>& v, const char* name, const char* unit) {
         return QString("%1 %2").arg(name, v ? num(*v) + " " + unit : QString("rigid"));
       };
-      s << QString("%1 (%2, x%3)").arg(QString::fromStdString(leg.support.name.empty() ? leg.id : leg.support.name),
-                                       QString::fromStdString(leg.id))
+      QStringList s;
+      s << QString("support %1 (leg %2, x%3):").arg(QString::fromStdString(leg.support.name.empty() ? leg.id : leg.support.name),
+                                               QString::fromStdString(leg.id))
                 .arg(leg.multiplicity)
         << k(leg.support.kr, "kr", "N m/rad");
       if (leg.support.kx) s << k(leg.support.kx, "kx", "N/m");
+      if (leg.support.ky) s << k(leg.support.ky, "ky", "N/m");
       p.setPen(axisColour());
-      p.drawText(QRectF(base.x() + sym + 3, groundY + 2, 220, 2 * lf.height()), Qt::AlignLeft | Qt::AlignTop,
-                 s.join("  "));
+      p.drawText(QRectF(plot.left() + 6, groundY + 8 + l * lf.height(), plot.width() - 12, lf.height()),
+                 Qt::AlignLeft | Qt::AlignVCenter, s.join("  "));
     }
     for (int end = 0; end < 2; ++end) {
       const auto& kr = end == 0 ? leg.joints.supportKr : leg.joints.hullKr;
