@@ -15,10 +15,17 @@ function(spudlab_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} spudlab_testsupport GTest::gtest_main)
   include(GoogleTest)
-  # Lists must reach set_tests_properties as one argument each: escape their ';'.
-  string(REPLACE ";" "\\;" _labels "${T_LABELS}")
-  string(REPLACE ";" "\\;" _env "${T_ENV}")
-  gtest_discover_tests(${name}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${_labels}" ENVIRONMENT "${_env}")
+  # gtest_discover_tests writes PROPERTIES into a generated script where a list value
+  # splits into separate arguments (LABELS "a;b" loses every property after it), so each
+  # test gets one label (its area) and at most one environment entry.
+  list(LENGTH T_LABELS _nl)
+  list(LENGTH T_ENV _ne)
+  if(_nl GREATER 1 OR _ne GREATER 1)
+    message(FATAL_ERROR "spudlab_test(${name}): give one LABELS value and at most one ENV entry")
+  endif()
+  set(_props LABELS "${T_LABELS}")
+  if(T_ENV)
+    list(APPEND _props ENVIRONMENT "${T_ENV}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
 endfunction()

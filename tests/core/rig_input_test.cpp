@@ -1,6 +1,8 @@
 // Issue 2, check 7: bad rig input gives an error naming the field, never a crash or NaN.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -108,7 +110,7 @@ TEST(RigInput, WriteThenReadKeepsTheRigAndUnknownFields) {
   Session s = parseSession(defaultManifest(), "session.json");
   s.raw["written_by_another_tool"] = {{"x", 1}};
   s.rig.legs[0].support.kr = 600.0;
-  const auto dir = std::filesystem::temp_directory_path() / "spudlab_rig_roundtrip";
+  const auto dir = std::filesystem::temp_directory_path() / ("spudlab_rig_roundtrip_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   writeSession(s, dir);
   const Session back = readSession(dir);

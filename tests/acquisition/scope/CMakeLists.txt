@@ -6,5 +6,5 @@ spudlab_test(acquisition_scope_test
 spudlab_test(acquisition_scope_cli_test
   SOURCES scope_cli_test.cpp
   LIBS spudlab_acquisition spudlab_core nlohmann_json::nlohmann_json
-  LABELS acquisition cli)
+  LABELS acquisition)
 add_dependencies(acquisition_scope_cli_test spudlab-cli)

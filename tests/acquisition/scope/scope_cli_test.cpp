@@ -1,5 +1,6 @@
 // `spudlab-cli scope FILE [--session SESSION] --json` end to end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +21,8 @@ struct CliRun {
   std::string out, err;
 };
 CliRun cli(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "spudlab-scope-cli";
+  // One folder per test process: CTest runs the tests of this file in parallel.
+  const fs::path dir = fs::temp_directory_path() / ("spudlab-scope-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string cmd = std::string(SPUDLAB_CLI) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int rc = std::system(cmd.c_str());
@@ -39,7 +41,7 @@ fs::path writeRecord(const std::string& name, int channels) {
     c.values = {1.124, 0.5248, -1.124, 0.0};
     r.channels.push_back(c);
   }
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
   std::ofstream(p) << acq::writeScopeCsv(r, acq::ScopeFormat::Plain);
   return p;
 }

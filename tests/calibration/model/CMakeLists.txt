@@ -1,5 +1,5 @@
 spudlab_test(calibration_model_test SOURCES model_calibration_test.cpp
   LIBS spudlab_calibration LABELS calibration)
 spudlab_test(calibration_model_cli_test SOURCES calibrate_model_cli_test.cpp
-  LIBS spudlab_calibration LABELS "calibration;cli")
+  LIBS spudlab_calibration LABELS calibration)
 add_dependencies(calibration_model_cli_test spudlab-cli)

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "expect_close.h"
+#include "support/expect_close.h"
 #include "tools/virtual_lab/truth_model.h"
 #include "vlab_fixtures.h"
 

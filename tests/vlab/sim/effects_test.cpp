@@ -9,7 +9,7 @@
 
 #include "calibration/static/legs_csv.h"
 #include "calibration/static/csv_table.h"
-#include "expect_close.h"
+#include "support/expect_close.h"
 #include "tools/virtual_lab/measurement_chain.h"
 #include "tools/virtual_lab/modal_integrator.h"
 #include "tools/virtual_lab/static_tables.h"

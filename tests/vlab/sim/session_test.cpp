@@ -14,7 +14,7 @@
 #include "core/session/session.h"
 #include "core/util/atomic_file.h"
 #include "core/util/error.h"
-#include "expect_close.h"
+#include "support/expect_close.h"
 #include "tools/virtual_lab/virtual_lab.h"
 #include "vlab_fixtures.h"
 
