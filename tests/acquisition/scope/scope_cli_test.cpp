@@ -41,7 +41,9 @@ fs::path writeRecord(const std::string& name, int channels) {
     c.values = {1.124, 0.5248, -1.124, 0.0};
     r.channels.push_back(c);
   }
-  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
+  const fs::path dir = fs::temp_directory_path() / ("spudlab-scope-cli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
   std::ofstream(p) << acq::writeScopeCsv(r, acq::ScopeFormat::Plain);
   return p;
 }

@@ -13,39 +13,16 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/rng.h"
+#include "support/cli_run.h"
 #include "support/expect_close.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;
-  std::string out;
-};
-
-// Runs spudlab-cli with `args`; stderr goes to `errFile` when given.
-CliRun cli(const std::string& args, const std::string& errFile = "/dev/null") {
-  CliRun r;
-  const std::string cmd = std::string(SPUDLAB_CLI) + " " + args + " 2>" + errFile;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("spudlab-cal-cli-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
+using spud::test::CliRun;
+using spud::test::slurp;
+CliRun cli(const std::string& args, const std::string& errFile = "/dev/null") { return spud::test::runCli(args, errFile); }
+fs::path tempDir() { return spud::test::processTempDir("cal-cli"); }
 
 }  // namespace
 

@@ -11,32 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli_run.h"
 #include "support/expect_close.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;
-  std::string out;
-};
-
-CliRun cli(const std::string& args, const std::string& errFile = "/dev/null") {
-  CliRun r;
-  const std::string cmd = std::string(SPUDLAB_CLI) + " " + args + " 2>" + errFile;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
+using spud::test::CliRun;
+using spud::test::slurp;
+CliRun cli(const std::string& args, const std::string& errFile = "/dev/null") { return spud::test::runCli(args, errFile); }
 
 // The default session with the thesis's Table 5.4 as its leg sway test.
 fs::path makeSession(const std::string& tag) {

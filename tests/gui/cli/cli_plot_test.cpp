@@ -10,27 +10,14 @@
 #include <unistd.h>
 
 #include "pixel_stats.h"
+#include "support/cli_run.h"
 #include "support/expect_close.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;
-  std::string out;
-};
-
-CliRun cli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(SPUDLAB_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using spud::test::CliRun;
+CliRun cli(const std::string& args) { return spud::test::runCli(args, "&1"); }
 
 class CliPlot : public ::testing::Test {
  protected:
