@@ -127,9 +127,17 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     for (std::string item; std::getline(in, item, ',');) wanted.insert(item);
   }
   std::vector<size_t> chosen;
-  for (size_t i = 0; i < s.dynamicTests.size(); ++i)
+  std::string labels;
+  for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
+    labels += (labels.empty() ? "" : ", ") + s.dynamicTests[i].label;
     if (wanted.empty() || wanted.count(s.dynamicTests[i].label)) chosen.push_back(i);
-  if (chosen.empty()) throw InputError("session.json dynamic_tests", "no shaker record to identify");
+  }
+  for (const std::string& w : wanted) {
+    bool found = false;
+    for (const DynamicTestSpec& t : s.dynamicTests) found |= t.label == w;
+    if (!found) throw InputError("--records", "no shaker record labelled '" + w + "' (the session has " + (labels.empty() ? "none" : labels) + ")");
+  }
+  if (chosen.empty()) throw InputError("session.json dynamic_tests", "the session has no shaker record to identify");
 
   ident::SubstructureParameters start;
   start.supportKr = s.rig.legs[ss.leg].support.kr.value_or(0.0);
