@@ -469,15 +469,16 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
   std::vector<double> x(pr.x0.data(), pr.x0.data() + p);
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  problem.AddResidualBlock(new CalibrationCost(f, pr.targets), nullptr, x.data());
   // ln p stays within a factor 1e4 of the start: a joint 1e4 times its 6 EI / L start is
   // rigid for every purpose, and the matrices stay well conditioned.
   const double span = std::log(1e4);
-  for (int k = 0; k < p; ++k) {
-    problem.SetParameterLowerBound(x.data(), k, pr.x0[k] - span);
-    problem.SetParameterUpperBound(x.data(), k, pr.x0[k] + span);
-  }
+  auto addTo = [&](ceres::Problem& pb) {
+    pb.AddResidualBlock(new CalibrationCost(f, pr.targets), nullptr, x.data());
+    for (int k = 0; k < p; ++k) {
+      pb.SetParameterLowerBound(x.data(), k, pr.x0[k] - span);
+      pb.SetParameterUpperBound(x.data(), k, pr.x0[k] + span);
+    }
+  };
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.maxIterations;
@@ -487,6 +488,74 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
   so.gradient_tolerance = 1e-12;
   so.parameter_tolerance = 1e-8;
   so.logging_type = ceres::SILENT;
+  // Measured peaks are paired with model modes at the start, and a start far from the
+  // truth can pair a peak with the wrong mode and still fit it (seen on the demo campaign:
+  // a leg-hull joint started at 6EI/L paired 254.8 Hz with mode 3 and settled at half the
+  // true stiffness, 35-530 sigma off). So the fit runs from the start and from one and two
+  // decades either side; each run pairs at its own start, fits, pairs again at the fitted
+  // values and refits until the pairing holds; the run that keeps the most measurements
+  // with the lowest cost wins.
+  auto run = [&](const Eigen::VectorXd& start, std::vector<double>& xv, std::vector<Target>& targets) {
+    double cost = kInf;
+    ModelCalibrationOptions at = o;
+    at.initial.assign(start.data(), start.data() + p);
+    for (double& v : at.initial) v = std::exp(v);
+    try {
+      targets = prepare(rig, m, at, f).targets;
+    } catch (const InputError&) {
+      return cost;
+    }
+    xv.assign(start.data(), start.data() + p);
+    for (int pass = 0; pass < 5; ++pass) {
+      ceres::Problem trial(po);
+      trial.AddResidualBlock(new CalibrationCost(f, targets), nullptr, xv.data());
+      for (int k = 0; k < p; ++k) {
+        trial.SetParameterLowerBound(xv.data(), k, pr.x0[k] - span);
+        trial.SetParameterUpperBound(xv.data(), k, pr.x0[k] + span);
+      }
+      ceres::Solver::Summary ts;
+      ceres::Solve(so, &trial, &ts);
+      if (!ts.IsSolutionUsable()) return kInf;
+      cost = ts.final_cost;
+      for (int k = 0; k < p; ++k) at.initial[static_cast<std::size_t>(k)] = std::exp(xv[static_cast<std::size_t>(k)]);
+      std::vector<Target> again;
+      try {
+        again = prepare(rig, m, at, f).targets;
+      } catch (const InputError&) {
+        break;
+      }
+      bool same = again.size() == targets.size();
+      for (std::size_t i = 0; same && i < again.size(); ++i) same = again[i].sway == targets[i].sway && again[i].mode == targets[i].mode;
+      if (same) break;
+      targets = std::move(again);
+    }
+    return cost;
+  };
+  {
+    std::vector<Eigen::VectorXd> starts{pr.x0};
+    for (double dec : {-1.0, 1.0, -2.0, 2.0}) starts.push_back(pr.x0 + Eigen::VectorXd::Constant(p, dec * std::log(10.0)));
+    double bestCost = kInf;
+    std::size_t bestCount = 0;
+    for (const Eigen::VectorXd& st : starts) {
+      std::vector<double> xv;
+      std::vector<Target> tg;
+      const double cost = run(st, xv, tg);
+      if (!std::isfinite(cost)) continue;
+      if (tg.size() > bestCount || (tg.size() == bestCount && cost < bestCost)) {
+        bestCost = cost;
+        bestCount = tg.size();
+        x = xv;
+        if (!(tg.size() == pr.targets.size() && std::equal(tg.begin(), tg.end(), pr.targets.begin(), [](const Target& a, const Target& b) {
+              return a.sway == b.sway && a.mode == b.mode;
+            })))
+          c.warnings.push_back("the measured frequencies were paired with the model's modes anew at the fitted values "
+                               "(the start's pairing did not hold)");
+        pr.targets = std::move(tg);
+      }
+    }
+  }
+  ceres::Problem problem(po);
+  addTo(problem);
   ceres::Solver::Summary ss;
   ceres::Solve(so, &problem, &ss);
   if (!ss.IsSolutionUsable()) throw NumericalError("model calibration: the fit failed: " + ss.message);
