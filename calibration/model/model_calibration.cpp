@@ -492,9 +492,9 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
   // truth can pair a peak with the wrong mode and still fit it (seen on the demo campaign:
   // a leg-hull joint started at 6EI/L paired 254.8 Hz with mode 3 and settled at half the
   // true stiffness, 35-530 sigma off). So the fit runs from the start and from one and two
-  // decades either side; each run pairs at its own start, fits, pairs again at the fitted
-  // values and refits until the pairing holds; the run that keeps the most measurements
-  // with the lowest cost wins.
+  // decades either side when the first fit does not match the data; each run pairs at its
+  // own start, fits, pairs again at the fitted values and refits until the pairing holds;
+  // the run that keeps the most measurements with the lowest cost wins.
   auto run = [&](const Eigen::VectorXd& start, std::vector<double>& xv, std::vector<Target>& targets) {
     double cost = kInf;
     ModelCalibrationOptions at = o;
@@ -537,6 +537,13 @@ ModelCalibration calibrateModel(const RigSpec& rig, const CalibrationMeasurement
     double bestCost = kInf;
     std::size_t bestCount = 0;
     for (const Eigen::VectorXd& st : starts) {
+      // The other starts are only needed when the fit from the given start does not
+      // match the data (chi-square p below 1e-3).
+      // (With as many measurements as parameters every pairing fits exactly: nothing to judge.)
+      const int dof = static_cast<int>(bestCount) - p;
+      if (&st != &starts.front() && std::isfinite(bestCost) &&
+          (dof <= 0 || chiSquareSurvival(2.0 * bestCost, static_cast<double>(dof)) >= 1e-3))
+        break;
       std::vector<double> xv;
       std::vector<Target> tg;
       const double cost = run(st, xv, tg);

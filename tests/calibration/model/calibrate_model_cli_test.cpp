@@ -105,3 +105,13 @@ TEST(CalibrateModelCli, BadOptionsNameTheOption) {
   EXPECT_NE(cli("calibrate model", err.string()).rc, 0);
   fs::remove_all(d);
 }
+
+// Regression (demo campaign, leg_hull_joint 1e4 N m/rad hidden by the virtual lab): from the
+// default start (6EI/L) the 254.8 Hz impact peak paired with the wrong mode and the fit
+// stopped at 5772 N m/rad, 35-530 sigma off; re-pairing at the fitted values finds the joint.
+TEST(CalibrateModelCli, DemoCampaignHiddenHullJointIsRecovered) {
+  const CliRun r = cli("calibrate model " + spud::test::resourcePath("sessions/demo") + " --parameters joint_hull_kr --dry-run --json");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(spud::test::relClose(j["parameters"][0]["value"].get<double>(), 1.0e4, 0.01)) << r.out;
+}
