@@ -13,6 +13,7 @@
 #include "acquisition/channel_map.h"
 #include "acquisition/scope/scope_import.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/commands/session_source.h"
 #include "core/dsp/differentiate.h"
 #include "core/identification/identify.h"
 #include "core/model/frame_model.h"
@@ -113,10 +114,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   for (const UnknownBounds& b : id.unknowns) unknowns.push_back({b.name, b.min, b.max});
   ident::validateUnknowns(unknowns);
   const SensorPlan plan = planSensors(s);
-  std::vector<Location> stations;
-  for (const ChannelSpec& c : s.channels) stations.push_back(c.at);
-  stations.push_back(Location::onLeg(ss.leg, ss.interfaceHeight));
-  const FrameModel model = buildFrameModel(s.rig, stations);
+  const FrameModel model = buildFrameModel(s.rig, sessionStations(s));
   std::vector<OutputSpec> internal;
   for (int i : plan.internal) internal.push_back(outputForQuantity("acceleration_x", s.channels[i].at, s.channels[i].channel));
   const ident::ReducedSubstructure reduced(model, ss.leg, ss.interfaceHeight, internal);

@@ -16,13 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<Location> sessionStations(const Session& s) {
-  std::vector<Location> st;
-  for (const ChannelSpec& c : s.channels) st.push_back(c.at);
-  if (s.identification) st.push_back(Location::onLeg(s.identification->substructure.leg, s.identification->substructure.interfaceHeight));
-  return st;
-}
-
 // Mode shape as the horizontal, vertical and rotational displacement of every node.
 json modeShape(const FrameModel& m, const Eigen::VectorXd& phi) {
   json nodes = json::array();

@@ -2,6 +2,7 @@
 // How spudlab-cli commands find their session: a session folder / session.json path, or
 // a built-in rig by name (--rig lab-1to210 | prototype-franklin | ...).
 #include <string>
+#include <vector>
 
 #include "app/cli/cli_args.h"
 #include "core/session/session.h"
@@ -11,5 +12,9 @@ namespace spud::cli {
 // The first positional is SESSION_OR_RIG: a folder, a session.json, or a built-in rig's
 // name; --rig NAME overrides it. Throws UsageError when neither is given.
 Session loadSessionOrRig(const CliArgs& args);
+
+// Locations the model must have nodes at: every channel's sensor and the identification
+// interface.
+std::vector<Location> sessionStations(const Session& s);
 
 }  // namespace spud::cli

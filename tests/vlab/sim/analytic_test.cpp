@@ -11,6 +11,8 @@
 #include "tools/virtual_lab/truth_model.h"
 #include "vlab_fixtures.h"
 
+using spud::vlab::test::noPdelta;
+
 namespace spud::vlab {
 namespace {
 
@@ -19,19 +21,6 @@ constexpr double kE = 68.67e9, kI = 5.271e-9, kA = 9.766e-5, kRho = 2700.0, kL =
 const double kEI = kE * kI, kM = kRho * kA;
 
 double beamHz(double betaL, double L) { return betaL * betaL / (2 * std::numbers::pi * L * L) * std::sqrt(kEI / kM); }
-
-// No P-delta and axially rigid legs (A x 1e4 at the same mass per length): the
-// textbook sway formulas ignore the hull rotation that the legs' axial strain allows
-// (1.8% of the sway compliance on the lab rig, kept in the truth model).
-VlabCase noPdelta() {
-  VlabCase c = defaultCase();
-  c.session.rig.geometricStiffness = false;
-  for (LegSpec& l : c.session.rig.legs) {
-    l.A *= 1e4;
-    l.density /= 1e4;
-  }
-  return c;
-}
 
 TEST(VlabAnalytic, CantileverLegWithMasslessTop) {
   VlabCase c = noPdelta();

@@ -16,24 +16,13 @@
 #include "tools/virtual_lab/virtual_lab.h"
 #include "vlab_fixtures.h"
 
+using spud::vlab::test::noPdelta;
+
 namespace spud::vlab {
 namespace {
 
 using spud::test::relClose;
 const double kEI = 68.67e9 * 5.271e-9, kL = 0.571;
-
-// No P-delta and axially rigid legs (A x 1e4 at the same mass per length): the
-// textbook sway formulas ignore the hull rotation that the legs' axial strain allows
-// (1.8% of the sway compliance on the lab rig, kept in the truth model).
-VlabCase noPdelta() {
-  VlabCase c = defaultCase();
-  c.session.rig.geometricStiffness = false;
-  for (LegSpec& l : c.session.rig.legs) {
-    l.A *= 1e4;
-    l.density /= 1e4;
-  }
-  return c;
-}
 
 TEST(VlabEffects, JointComplianceLowersLegsTableStiffnessByTheFormula) {
   VlabCase c = noPdelta();
