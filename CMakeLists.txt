@@ -19,13 +19,29 @@ endif()
 option(BUILD_TESTING "Build the test suite" ON)
 option(SPUDLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
 set(SPUDLAB_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+option(SPUDLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; instruments every library)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SpudlabHelpers)
 
+# Sanitizer build of the whole project and test suite: any list -fsanitize= takes.
+# -fno-sanitize-recover=all makes every report (UBSan's too) end the process, so that a
+# report fails its test instead of scrolling past.
 if(SPUDLAB_SANITIZE)
-  add_compile_options(-fsanitize=${SPUDLAB_SANITIZE} -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=${SPUDLAB_SANITIZE})
+  if(SPUDLAB_FUZZ)
+    message(FATAL_ERROR "SPUDLAB_FUZZ already builds with address,undefined; leave SPUDLAB_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=${SPUDLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SPUDLAB_SANITIZE} -fno-sanitize-recover=all)
+endif()
+# libFuzzer build (tests/fuzz): libraries get coverage instrumentation and ASan+UBSan;
+# only the fuzz executables link libFuzzer's main.
+if(SPUDLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SPUDLAB_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -52,6 +68,9 @@ if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(SPUDLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SPUDLAB_BUILD_BENCH)
   find_package(benchmark QUIET)

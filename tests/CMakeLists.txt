@@ -15,6 +15,10 @@ file(GLOB_RECURSE _areas CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeL
 foreach(_f IN LISTS _areas)
   get_filename_component(_d "${_f}" DIRECTORY)
   file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_d}")
+  # tests/fuzz holds libFuzzer targets, not GoogleTest: the top level adds it with SPUDLAB_FUZZ.
+  if(_rel MATCHES "^fuzz(/|$)")
+    continue()
+  endif()
   if(SPUDLAB_TEST_AREAS AND NOT _rel MATCHES "${SPUDLAB_TEST_AREAS}")
     continue()
   endif()
