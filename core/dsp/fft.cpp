@@ -25,7 +25,9 @@ std::mutex& plannerMutex() {
 }
 
 const PlanPair& plansFor(Eigen::Index n, bool portable = false) {
-  static std::map<std::pair<Eigen::Index, bool>, PlanPair> cache;
+  // Never destroyed: the plans live as long as the process, so a transform running while
+  // the program exits finds its plan, and LeakSanitizer sees them reachable.
+  static auto& cache = *new std::map<std::pair<Eigen::Index, bool>, PlanPair>;
   std::lock_guard<std::mutex> lock(plannerMutex());
   auto it = cache.find({n, portable});
   if (it != cache.end()) return it->second;
