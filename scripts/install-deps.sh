@@ -3,7 +3,8 @@
 # Safe to run repeatedly; does nothing when everything is present.
 set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libfftw3-dev libsndfile1-dev libceres-dev
-      qt6-base-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev)
+      qt6-base-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+      clang libclang-rt-14-dev llvm)  # scripts/reliability.sh: libFuzzer, ASan/UBSan runtimes, llvm-symbolizer
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
