@@ -12,7 +12,7 @@
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "app/plot/rig_figure.h"
-#include "app/plot/session_model.h"
+#include "core/session/session_model.h"
 #include "core/model/damping.h"
 
 namespace spud::gui {
@@ -96,7 +96,7 @@ void ModesPage::recompute() {
   });
   job_->start(tr("Modal analysis"), [s, out](JobContext& c) {
     c.report(0.0, "assembling");
-    FrameModel model = plot::buildSessionModel(s);
+    FrameModel model = buildSessionModel(s);
     c.report(0.5, "solving the eigenproblem");
     ModalResult r = modalAnalysis(model);
     *out = std::make_shared<Result>(Result{std::move(model), std::move(r)});

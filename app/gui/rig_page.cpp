@@ -16,7 +16,7 @@
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "app/plot/rig_figure.h"
-#include "app/plot/session_model.h"
+#include "core/session/session_model.h"
 #include "core/model/builtin_rigs.h"
 #include "core/util/error.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/plot/session_model.h"
+#include "core/session/session_model.h"
 #include "core/analysis/frequency_response.h"
 #include "core/analysis/modal.h"
 #include "core/model/damping.h"

@@ -10,7 +10,7 @@
 #include "app/plot/figure_grid.h"
 #include "app/plot/plot_frame.h"
 #include "app/plot/plot_style.h"
-#include "app/plot/session_model.h"
+#include "core/session/session_model.h"
 #include "core/analysis/modal.h"
 
 namespace spud::plot {

@@ -10,88 +10,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "acquisition/channel_map.h"
-#include "acquisition/scope/scope_import.h"
+#include "acquisition/substructure/substructure_records.h"
 #include "app/cli/command_registry.h"
 #include "app/cli/commands/session_source.h"
-#include "core/dsp/differentiate.h"
 #include "core/identification/identify.h"
-#include "core/model/frame_model.h"
+#include "core/session/session_model.h"
 #include "core/util/error.h"
 
 namespace spud::cli {
 namespace {
 
 using nlohmann::json;
-
-// Channels of the session that the substructure needs: interface and internal sensors.
-struct SensorPlan {
-  int interfaceChannel[3] = {-1, -1, -1};  // acceleration_x, acceleration_y, angular_(velocity|acceleration)
-  bool gyro = false;                       // interface rotation measured as angular velocity
-  std::vector<int> internal;               // acceleration_x channels below the interface
-  int force = -1;
-};
-
-SensorPlan planSensors(const Session& s) {
-  const SubstructureSpec& ss = s.identification->substructure;
-  SensorPlan p;
-  for (int i = 0; i < static_cast<int>(s.channels.size()); ++i) {
-    const ChannelSpec& c = s.channels[i];
-    if (c.quantity == "force") p.force = i;
-    if (c.at.leg != ss.leg) continue;
-    const bool atInterface = std::abs(c.at.height - ss.interfaceHeight) < 1e-9;
-    if (atInterface && c.quantity == "acceleration_x") p.interfaceChannel[0] = i;
-    if (atInterface && c.quantity == "acceleration_y") p.interfaceChannel[1] = i;
-    if (atInterface && c.quantity == "angular_acceleration") p.interfaceChannel[2] = i, p.gyro = false;
-    if (atInterface && c.quantity == "angular_velocity" && p.interfaceChannel[2] < 0) p.interfaceChannel[2] = i, p.gyro = true;
-    if (!atInterface && c.at.height < ss.interfaceHeight && c.quantity == "acceleration_x") p.internal.push_back(i);
-  }
-  const char* names[3] = {"acceleration_x", "acceleration_y", "angular_velocity (or angular_acceleration)"};
-  for (int k = 0; k < 3; ++k)
-    if (p.interfaceChannel[k] < 0)
-      throw InputError("session.json channels", std::string("identification needs ") + names[k] + " at the interface (leg " +
-                                                    std::to_string(ss.leg) + ", height " + std::to_string(ss.interfaceHeight) +
-                                                    " m); no channel measures it");
-  if (p.internal.empty())
-    throw InputError("session.json channels", "identification needs at least one acceleration_x channel on leg " +
-                                                  std::to_string(ss.leg) + " below the interface");
-  return p;
-}
-
-ident::SubstructureRecord loadRecord(const Session& s, const DynamicTestSpec& t, size_t index, const SensorPlan& plan) {
-  const std::string field = "dynamic_tests[" + std::to_string(index) + "].record";
-  const std::filesystem::path path = s.resolve(t.record, field);
-  const acq::ScopeRecord rec = acq::importScopeCsv(path);
-  acq::ConditioningOptions co;
-  co.dc = acq::DcRemoval::WholeRecord;
-  const std::vector<acq::PhysicalSignal> sig = acq::applyChannelMap(rec, s.channels, co, "session.json channels");
-  auto find = [&](int channelIndex) -> const acq::PhysicalSignal& {
-    for (const auto& x : sig)
-      if (x.channel == s.channels[channelIndex].channel && x.quantity == s.channels[channelIndex].quantity) return x;
-    throw InputError(path.string(), "channel " + s.channels[channelIndex].channel + " is missing");
-  };
-  const acq::PhysicalSignal& first = find(plan.interfaceChannel[0]);
-  const Eigen::Index n = static_cast<Eigen::Index>(first.values.size());
-  ident::SubstructureRecord r;
-  r.label = t.label;
-  r.sampleRate = 1.0 / first.sampleInterval;
-  r.interface.resize(3, n);
-  for (int k = 0; k < 3; ++k) {
-    const auto& v = find(plan.interfaceChannel[k]).values;
-    r.interface.row(k) = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).transpose();
-  }
-  if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
-  r.internal.resize(static_cast<Eigen::Index>(plan.internal.size()), n);
-  for (size_t i = 0; i < plan.internal.size(); ++i) {
-    const auto& v = find(plan.internal[i]).values;
-    r.internal.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).transpose();
-  }
-  if (plan.force >= 0) {
-    const auto& v = find(plan.force).values;
-    r.force = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  }
-  return r;
-}
 
 json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
@@ -113,11 +42,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   std::vector<ident::Unknown> unknowns;
   for (const UnknownBounds& b : id.unknowns) unknowns.push_back({b.name, b.min, b.max});
   ident::validateUnknowns(unknowns);
-  const SensorPlan plan = planSensors(s);
-  const FrameModel model = buildFrameModel(s.rig, sessionStations(s));
-  std::vector<OutputSpec> internal;
-  for (int i : plan.internal) internal.push_back(outputForQuantity("acceleration_x", s.channels[i].at, s.channels[i].channel));
-  const ident::ReducedSubstructure reduced(model, ss.leg, ss.interfaceHeight, internal);
+  const acq::SubstructureSensors plan = acq::planSubstructureSensors(s);
+  const FrameModel model = buildSessionModel(s);
+  const ident::ReducedSubstructure reduced(model, ss.leg, ss.interfaceHeight, acq::internalOutputs(s, plan));
 
   std::set<std::string> wanted;
   if (const auto list = args.option("records")) {
@@ -176,7 +103,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   json records = json::array();
   std::vector<double> krs;
   for (size_t i : chosen) {
-    const ident::SubstructureRecord rec = loadRecord(s, s.dynamicTests[i], i, plan);
+    const ident::SubstructureRecord rec = acq::loadSubstructureRecord(s, i, plan);
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
         json line{{"record", rec.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},

@@ -6,6 +6,7 @@
 
 #include "app/cli/command_registry.h"
 #include "app/cli/commands/session_source.h"
+#include "core/session/session_model.h"
 #include "core/analysis/modal.h"
 #include "core/analysis/substructure.h"
 #include "core/model/frame_model.h"
@@ -44,7 +45,7 @@ int runModes(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const long count = args.integer("count", 10);
   if (count < 1) throw UsageError{"--count must be at least 1"};
   const bool shapes = !args.flag("no-shapes");
-  const FrameModel model = buildFrameModel(s.rig, sessionStations(s));
+  const FrameModel model = buildSessionModel(s);
   const ModalResult complete = modalAnalysis(model);
   json doc{{"rig", s.rig.name.empty() ? s.name : s.rig.name}, {"dofs", model.dofCount()}};
   doc["complete"] = modesJson(complete, count, shapes ? std::function<json(const Eigen::VectorXd&)>(

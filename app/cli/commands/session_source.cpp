@@ -17,11 +17,4 @@ Session loadSessionOrRig(const CliArgs& args) {
   return readSession(what);
 }
 
-std::vector<Location> sessionStations(const Session& s) {
-  std::vector<Location> st;
-  for (const ChannelSpec& c : s.channels) st.push_back(c.at);
-  if (s.identification) st.push_back(Location::onLeg(s.identification->substructure.leg, s.identification->substructure.interfaceHeight));
-  return st;
-}
-
 }  // namespace spud::cli

@@ -13,8 +13,4 @@ namespace spud::cli {
 // name; --rig NAME overrides it. Throws UsageError when neither is given.
 Session loadSessionOrRig(const CliArgs& args);
 
-// Locations the model must have nodes at: every channel's sensor and the identification
-// interface.
-std::vector<Location> sessionStations(const Session& s);
-
 }  // namespace spud::cli

@@ -1,8 +1,8 @@
-#include "app/plot/session_model.h"
+#include "core/session/session_model.h"
 
-namespace spud::plot {
+namespace spud {
 
-std::vector<Location> sessionStations(const Session& s) {
+std::vector<Location> modelStations(const Session& s) {
   std::vector<Location> st;
   for (const ChannelSpec& c : s.channels) st.push_back(c.at);
   if (s.identification)
@@ -10,6 +10,6 @@ std::vector<Location> sessionStations(const Session& s) {
   return st;
 }
 
-FrameModel buildSessionModel(const Session& s) { return buildFrameModel(s.rig, sessionStations(s)); }
+FrameModel buildSessionModel(const Session& s) { return buildFrameModel(s.rig, modelStations(s)); }
 
-}  // namespace spud::plot
+}  // namespace spud
