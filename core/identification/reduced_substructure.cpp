@@ -145,18 +145,43 @@ void ReducedSubstructure::transfer(const SubstructureParameters& p, const Eigen:
   const Eigen::MatrixXd BM = m.phi.transpose() * MrjCb_;
   const Eigen::VectorXd c = p.alpha + p.beta * m.lambda.array();
   const Eigen::Index nm = m.lambda.size(), no = A.rows();
+  // T_jc(w) = S_j,jc - sum_q A_jq h_q(w) [(1 + i w beta) BK_qc + (-w^2 + i w alpha) BM_qc],
+  // h_q = 1 / (lambda_q - w^2 + i w c_q). The products A_jq BK_qc, A_jq BM_qc do not depend
+  // on w: precomputed, each line is then nm complex reciprocals and 2 nm no 3 real-complex
+  // multiply-adds, in explicit real arithmetic (a small dynamic complex GEMM per line and
+  // the library's complex division cost several times more; results agree to rounding).
+  std::vector<double> PK(static_cast<size_t>(nm * no * 3)), PM(PK.size());
+  for (Eigen::Index q = 0; q < nm; ++q)
+    for (Eigen::Index j = 0; j < no; ++j)
+      for (int cc = 0; cc < 3; ++cc) {
+        const size_t i = static_cast<size_t>((q * no + j) * 3 + cc);
+        PK[i] = A(j, q) * BK(q, cc);
+        PM[i] = A(j, q) * BM(q, cc);
+      }
   out.resize(static_cast<size_t>(omega.size()));
-  Eigen::MatrixXcd Z(nm, 3);
+  std::vector<double> acc(static_cast<size_t>(no * 3 * 2));
   for (Eigen::Index k = 0; k < omega.size(); ++k) {
-    const double w = omega[k];
-    const C kFactor(1.0, w * p.beta), mFactor(-w * w, w * p.alpha);
+    const double w = omega[k], w2 = w * w;
+    std::fill(acc.begin(), acc.end(), 0.0);
     for (Eigen::Index q = 0; q < nm; ++q) {
-      const C h = 1.0 / C(m.lambda[q] - w * w, w * c[q]);
-      Z.row(q) = (h * kFactor) * BK.row(q).cast<C>() + (h * mFactor) * BM.row(q).cast<C>();
+      const double re = m.lambda[q] - w2, im = w * c[q], d = 1.0 / (re * re + im * im);
+      const double hr = re * d, hi = -im * d;                      // h_q
+      const double kr = hr - hi * w * p.beta, ki = hi + hr * w * p.beta;  // h_q (1 + i w beta)
+      const double mr = -hr * w2 - hi * w * p.alpha, mi = -hi * w2 + hr * w * p.alpha;  // h_q (-w^2 + i w alpha)
+      const double* pk = &PK[static_cast<size_t>(q * no * 3)];
+      const double* pm = &PM[static_cast<size_t>(q * no * 3)];
+      for (Eigen::Index i = 0; i < no * 3; ++i) {
+        acc[static_cast<size_t>(2 * i)] += kr * pk[i] + mr * pm[i];
+        acc[static_cast<size_t>(2 * i + 1)] += ki * pk[i] + mi * pm[i];
+      }
     }
     Eigen::MatrixXcd& T = out[static_cast<size_t>(k)];
     T.resize(no, 3);
-    T = outJ_.cast<C>() - A.cast<C>() * Z;
+    for (Eigen::Index j = 0; j < no; ++j)
+      for (int cc = 0; cc < 3; ++cc) {
+        const size_t i = static_cast<size_t>(j * 3 + cc);
+        T(j, cc) = C(outJ_(j, cc) - acc[2 * i], -acc[2 * i + 1]);
+      }
   }
 }
 
