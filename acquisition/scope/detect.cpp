@@ -4,6 +4,8 @@
 // header-less Rohde & Schwarz "*.Wfm.csv" files whose content has no signature at all.
 #include <algorithm>
 
+#include <cmath>
+
 #include "acquisition/scope/csv_fields.h"
 #include "acquisition/scope/layout.h"
 #include "core/util/error.h"
@@ -47,6 +49,11 @@ std::string unitInTitle(const std::string& title) {
   const auto close = title.find_first_of(")]", open);
   if (close == std::string::npos) return "";
   return title.substr(open + 1, close - open - 1);
+}
+
+std::optional<std::size_t> headerCount(double v) {
+  if (!(v >= 0.0 && v <= 9007199254740992.0) || v != std::floor(v)) return std::nullopt;
+  return static_cast<std::size_t>(v);
 }
 
 ColumnSpec makeChannel(std::size_t column, const std::string& title, const std::string& fileUnit, Layout& L,

@@ -57,7 +57,7 @@ Layout parseSiglentHeader(const Prefix& p) {
     double v = 0;
     if (c[0] == "Model Number") L.model = c[1];
     if (c[0] == "Sample Interval" && tryNumber(afterColon(c[1]), v)) L.increment = v;
-    if (c[0] == "Record Length" && tryNumber(afterColon(c[1]), v)) L.declaredLength = static_cast<std::size_t>(v);
+    if (c[0] == "Record Length" && tryNumber(afterColon(c[1]), v)) L.declaredLength = headerCount(v);
   }
   throw InputError(p.source, "Siglent layout without the Source,CH.../Second,Volt... rows");
 }
@@ -81,10 +81,12 @@ Layout parseLeCroyHeader(const Prefix& p) {
     const auto c = cells(p.lines[i], ',');
     if (c.size() >= 4 && c[0] == "Segments") {
       double n = 0, s = 0;
-      if (tryNumber(c[1], n) && tryNumber(c[3], s)) {
-        L.declaredSegments = static_cast<std::size_t>(n);
-        L.declaredSegmentSize = static_cast<std::size_t>(s);
-        L.declaredLength = L.declaredSegments * L.declaredSegmentSize;
+      std::size_t total = 0;
+      if (tryNumber(c[1], n) && tryNumber(c[3], s) && headerCount(n) && headerCount(s) && *headerCount(n) > 0 &&
+          !__builtin_mul_overflow(*headerCount(n), *headerCount(s), &total)) {
+        L.declaredSegments = *headerCount(n);
+        L.declaredSegmentSize = *headerCount(s);
+        L.declaredLength = total;
       }
     }
     if (c.size() >= 2 && c[0] == "Time") {
@@ -168,7 +170,7 @@ Layout parseGwInstekHeader(const Prefix& p) {
     if (c[0] == "Source") channel = c[1];
     if (c[0] == "Vertical Units") units = c[1];
     if (c[0] == "Sampling Period" && tryNumber(c[1], v)) L.increment = v;
-    if (c[0] == "Memory Length" && tryNumber(c[1], v)) L.declaredLength = static_cast<std::size_t>(v);
+    if (c[0] == "Memory Length" && tryNumber(c[1], v)) L.declaredLength = headerCount(v);
   }
   throw InputError(p.source, "GW Instek layout without a 'Waveform Data' line");
 }

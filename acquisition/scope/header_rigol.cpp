@@ -3,6 +3,8 @@
 //    sample index that need not start at 0 (DS4024), so t = t0 + X * dt.
 //  * DS1000Z without X: `CH1,CH2,Start,Increment,` / `Volt,Volt,t0,dt`; t = t0 + row * dt.
 //  * DS1000E/B: `X,CH1,..` or `,CH1,..` / `Second,Volt,..`; an explicit time column.
+#include <cmath>
+
 #include "acquisition/scope/csv_fields.h"
 #include "acquisition/scope/layout.h"
 #include "core/util/error.h"
@@ -27,6 +29,9 @@ Layout parseRigolHeader(const Prefix& p) {
     if (u.size() <= incCol || !tryNumber(u[startCol], t0) || !tryNumber(u[incCol], dt))
       throw InputError(where(p, 2) + " column " + std::to_string(incCol + 1),
                        "the Start/Increment values under the title row are missing or not numbers");
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      throw InputError(where(p, 2) + " column " + std::to_string(incCol + 1),
+                       "the Increment (sample interval) must be a positive number, got " + u[incCol]);
     L.start = t0;
     L.increment = dt;
   }

@@ -31,7 +31,7 @@ Layout parseTds(const Prefix& p) {
     if (c[0] == "Model Number") L.model = c[1];
     if (c[0] == "Probe Atten" && tryNumber(c[1], v)) probe = v;
     if (c[0] == "Sample Interval" && tryNumber(c[1], v)) L.increment = v;
-    if (c[0] == "Record Length" && tryNumber(c[1], v)) L.declaredLength = static_cast<std::size_t>(v);
+    if (c[0] == "Record Length" && tryNumber(c[1], v)) L.declaredLength = headerCount(v);
   }
   ColumnSpec ch = makeChannel(4, source, units, L, 8);
   ch.probe = probe;
@@ -65,7 +65,7 @@ Layout parseMso(const Prefix& p) {
   double v = 0;
   if (L.metadata.count("Sample Interval") && tryNumber(L.metadata["Sample Interval"], v)) L.increment = v;
   if (L.metadata.count("Record Length") && tryNumber(L.metadata["Record Length"], v))
-    L.declaredLength = static_cast<std::size_t>(v);
+    L.declaredLength = headerCount(v);
   auto perChannel = [&](const std::string& key, std::size_t k) -> std::string {
     const auto it = perKey.find(key);
     if (it == perKey.end() || it->second.empty()) return "";

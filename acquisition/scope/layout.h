@@ -80,5 +80,9 @@ std::string unitInTitle(const std::string& title);
 ColumnSpec makeChannel(std::size_t column, const std::string& title, const std::string& fileUnit, Layout& L,
                        std::size_t line);
 bool isNumericRow(const std::string& line, char delim, bool decimalComma);
+// A sample or segment count written as a number in a header ("Record Length,1.0E+04"):
+// nullopt unless it is a whole number in [0, 2^53] (a cast of anything else to size_t
+// is undefined behaviour).
+std::optional<std::size_t> headerCount(double v);
 
 }  // namespace spud::acq::detail

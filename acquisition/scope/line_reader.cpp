@@ -7,6 +7,7 @@
 namespace spud::acq {
 namespace {
 constexpr std::size_t kChunk = 1 << 20;
+constexpr std::size_t kMaxLine = std::size_t{64} << 20;
 }
 
 LineReader::LineReader(const std::filesystem::path& path) : name_(path.filename().string()) {
@@ -34,7 +35,14 @@ bool LineReader::refill() {
     end_ -= pos_;
     pos_ = 0;
   }
-  if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
+  if (end_ == buf_.size()) {
+    // One line fills the buffer: grow it, up to a limit no oscilloscope export comes near
+    // (a binary file or a file without line ends would otherwise take all memory).
+    if (buf_.size() >= kMaxLine)
+      throw InputError(name_ + " line " + std::to_string(line_ + 1),
+                       "line longer than " + std::to_string(kMaxLine >> 20) + " MiB; this is not a text export");
+    buf_.resize(buf_.size() * 2);
+  }
   const std::size_t got = std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_);
   if (got == 0) {
     if (std::ferror(file_)) throw InputError(name_, "read error after " + std::to_string(consumed_) + " bytes");

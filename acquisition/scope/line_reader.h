@@ -1,7 +1,8 @@
 #pragma once
 // Streaming line reader for oscilloscope exports: reads the file in 1 MiB chunks so that
 // memory stays at the size of the samples, not of the text. Handles LF and CRLF (and a
-// last line without a terminator) and skips a UTF-8 byte-order mark.
+// last line without a terminator) and skips a UTF-8 byte-order mark. A line longer than
+// 64 MiB is refused (spud::InputError naming the line) instead of growing without bound.
 #include <cstdio>
 #include <filesystem>
 #include <string>

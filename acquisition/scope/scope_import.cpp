@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "acquisition/scope/csv_fields.h"
 #include "acquisition/scope/layout.h"
@@ -44,6 +45,23 @@ bool blank(std::string_view line, char delim) {
   return true;
 }
 
+// What every layout must satisfy before a row is read.
+void checkLayout(const Layout& L, const Prefix& p) {
+  if ((L.timeMode == TimeMode::RowIndex || L.timeMode == TimeMode::IndexColumn) &&
+      !(std::isfinite(L.increment) && L.increment > 0.0)) {
+    std::ostringstream v;
+    v << L.increment;
+    throw InputError(p.source, "the header's sample interval is " + v.str() + " s; it must be a positive number");
+  }
+  if (!std::isfinite(L.start)) throw InputError(p.source, "the header's start time is not a finite number");
+  for (std::size_t i = 0; i < L.channels.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (L.channels[i].name == L.channels[k].name)
+        throw InputError(p.source, "columns " + std::to_string(L.channels[k].column + 1) + " and " +
+                                       std::to_string(L.channels[i].column + 1) + " are both named '" +
+                                       L.channels[i].name + "'; channel names must be unique");
+}
+
 class DataReader {
  public:
   DataReader(const Layout& L, ScopeRecord& rec, const ImportOptions& o) : L_(L), rec_(rec), o_(o) {
@@ -74,6 +92,14 @@ class DataReader {
       throw InputError(rec_.source + " line " + std::to_string(lineNo),
                        "row has " + std::to_string(f_.size()) + " fields but the header describes " +
                            std::to_string(needFields_) + " columns (ragged row)");
+    // Blank fields past the described columns are the vendors' trailing delimiters; a
+    // value there would be dropped silently (a decimal comma in a ',' file splits every
+    // number in two), so it is refused.
+    for (std::size_t i = needFields_; i < f_.size(); ++i)
+      if (!trim(f_[i]).empty())
+        throw InputError(rec_.source + " line " + std::to_string(lineNo) + " column " + std::to_string(i + 1),
+                         "row has a value beyond the " + std::to_string(needFields_) + " columns the header describes" +
+                             (L_.delim == ',' && !L_.decimalComma ? " (a decimal comma in a comma-separated file?)" : ""));
     if (lineMap_.empty() || lineMap_.back().second + (count_ - lineMap_.back().first) != lineNo)
       lineMap_.emplace_back(count_, lineNo);
     if (explicitTime_) {
@@ -91,7 +117,7 @@ class DataReader {
       ScopeChannel& ch = rec_.channels[k];
       double v = number(c.column, lineNo, false);
       if (std::isnan(v)) {
-        ++ch.invalidSamples;
+        if (ch.invalidSamples++ == 0) ch.firstInvalidSample = count_;
       } else {
         if (std::abs(v) >= kOverflowMarker) v = v > 0 ? HUGE_VAL : -HUGE_VAL;
         v *= c.scale;
@@ -123,7 +149,11 @@ class DataReader {
   double number(std::size_t col, std::size_t lineNo, bool isTime) {
     double v = 0;
     switch (parseNumber(f_[col], L_.decimalComma, v)) {
-      case NumberStatus::Ok: return v;
+      case NumberStatus::Ok:
+        if (isTime && !std::isfinite(v))
+          throw InputError(rec_.source + " line " + std::to_string(lineNo) + " column " + std::to_string(col + 1),
+                           "the time value '" + std::string(trim(f_[col]).substr(0, 40)) + "' is not a finite number");
+        return v;
       case NumberStatus::Empty:
         if (isTime)
           throw InputError(rec_.source + " line " + std::to_string(lineNo) + " column " + std::to_string(col + 1),
@@ -210,6 +240,7 @@ ScopeRecord importFrom(LineReader& in, const ImportOptions& o) {
   if (p.lines.empty()) throw InputError(p.source, "the file is empty");
   const ScopeFormat f = o.format == ScopeFormat::Auto ? detectFormat(p) : o.format;
   const Layout L = parseHeader(f, p);
+  checkLayout(L, p);
   ScopeRecord rec;
   rec.source = p.source;
   setUpRecord(L, rec);
@@ -238,6 +269,10 @@ ScopeRecord importFrom(LineReader& in, const ImportOptions& o) {
                                    std::to_string(setting) + "x)"});
     c.probeAttenuation = it->second;
   }
+  for (const ScopeChannel& c : rec.channels)
+    if (c.invalidSamples > 0)
+      rec.warnings.push_back({r.lineOf(c.firstInvalidSample), c.name + ": " + std::to_string(c.invalidSamples) +
+                                                                  " sample(s) empty or NaN, stored as NaN; first at this line"});
   for (const ScopeChannel& c : rec.channels)
     if (c.clippedSamples > 0)
       rec.warnings.push_back({r.lineOf(c.firstClippedSample), c.name + ": " + std::to_string(c.clippedSamples) +

@@ -37,6 +37,7 @@ struct ScopeChannel {
   std::size_t clippedSamples = 0;   // samples at a vendor overflow marker, +-inf, or beyond rails
   std::size_t invalidSamples = 0;   // NaN / empty fields (stored as NaN)
   std::size_t firstClippedSample = 0;
+  std::size_t firstInvalidSample = 0;
 };
 
 struct ScopeRecord {

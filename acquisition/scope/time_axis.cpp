@@ -88,7 +88,15 @@ void resampleUniform(ScopeRecord& rec) {
   for (std::size_t i = 1; i < t.size(); ++i)
     if (!(t[i] > t[i - 1])) return;
   const double t0 = t.front(), dt = rec.sampleInterval;
-  const std::size_t m = static_cast<std::size_t>(std::floor((t.back() - t0) / dt + 1e-9)) + 1;
+  // The grid spans the column; an interval forced far below the column's spacing would
+  // multiply the record (and a span that overflows has no grid at all).
+  const double steps = std::floor((t.back() - t0) / dt + 1e-9);
+  if (!(steps >= 0.0 && steps <= 4.0 * static_cast<double>(t.size()))) {
+    rec.warnings.push_back({0, "not resampled: a " + fmt(dt) + " s grid over " + fmt(t.back() - t0) +
+                                   " s would not have about one point per sample"});
+    return;
+  }
+  const std::size_t m = static_cast<std::size_t>(steps) + 1;
   for (ScopeChannel& c : rec.channels) {
     std::vector<double> y(m);
     std::size_t j = 0;
