@@ -36,6 +36,8 @@ CsvTable CsvTable::parse(std::string_view text, std::string name) {
   t.name_ = std::move(name);
   int lineNo = 0;
   std::size_t pos = 0;
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first header cell.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
   while (pos <= text.size()) {
     const auto nl = text.find('\n', pos);
     const std::string_view raw = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
@@ -47,7 +49,15 @@ CsvTable CsvTable::parse(std::string_view text, std::string name) {
       t.header_ = split(line);
       t.headerLine_ = lineNo;
     } else {
-      t.rows_.push_back({lineNo, split(line)});
+      CsvRow row{lineNo, split(line)};
+      // Empty trailing cells (a spreadsheet's trailing commas) are harmless; anything
+      // else beyond the header's columns would be silently dropped, so it is refused.
+      while (row.cells.size() > t.header_.size() && row.cells.back().empty()) row.cells.pop_back();
+      if (row.cells.size() > t.header_.size())
+        throw InputError(t.name_ + " line " + std::to_string(lineNo),
+                         "the line has " + std::to_string(row.cells.size()) + " cells but the header has " +
+                             std::to_string(t.header_.size()) + " (a decimal comma? write 1.55, not 1,55)");
+      t.rows_.push_back(std::move(row));
     }
   }
   if (t.header_.empty()) throw InputError(t.name_, "the file is empty (no header line)");

@@ -4,8 +4,9 @@
 // column so that errors can point the technician at the exact cell.
 //
 // Format: first non-blank, non-comment line is the header; '#' starts a comment line;
-// blank lines are skipped; cells are trimmed; CRLF line ends are accepted. No quoting
-// (the static files hold names and numbers only).
+// blank lines are skipped; cells are trimmed; CRLF line ends and a UTF-8 byte-order mark
+// are accepted. No quoting (the static files hold names and numbers only). A row with
+// more non-empty cells than the header is refused (a decimal comma splits a number).
 #include <filesystem>
 #include <string>
 #include <string_view>

@@ -11,11 +11,22 @@ namespace spud::cal {
 double halfUnitOfLastDigit(const std::string& cell) {
   const auto e = cell.find_first_of("eE");
   const std::string mant = cell.substr(0, e);
-  const int exp10 = e == std::string::npos ? 0 : std::atoi(cell.c_str() + e + 1);
+  // strtol saturates where atoi is undefined; the clamp keeps exp10 - decimals in range.
+  const long exp10 = e == std::string::npos ? 0 : std::clamp(std::strtol(cell.c_str() + e + 1, nullptr, 10), -400L, 400L);
   const auto dot = mant.find('.');
-  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
-  return 0.5 * std::pow(10.0, exp10 - decimals);
+  const long decimals = dot == std::string::npos ? 0 : static_cast<long>(mant.size() - dot - 1);
+  return 0.5 * std::pow(10.0, static_cast<double>(exp10 - decimals));
 }
+
+namespace {
+// The cell in SI; a reading that overflows on conversion (1e308 kN) is refused.
+double si(const CsvTable& t, const CsvRow& row, int col, double scale, const char* unit) {
+  const double v = t.number(row, col) * scale;
+  if (!std::isfinite(v))
+    throw InputError(t.where(row, col), "'" + row.cells[col] + "' " + unit + " is out of range");
+  return v;
+}
+}  // namespace
 
 std::vector<SupportTest> readSpringsCsv(const CsvTable& t) {
   const int cName = t.column("support"), cF = t.column("force_kN"), cD1 = t.column("d1_mm"),
@@ -24,9 +35,9 @@ std::vector<SupportTest> readSpringsCsv(const CsvTable& t) {
   for (const CsvRow& row : t.rows()) {
     const std::string& name = t.text(row, cName);
     SpringStep s;
-    s.force = t.number(row, cF) * 1e3;
-    s.d1 = t.number(row, cD1) * 1e-3;
-    s.d2 = t.number(row, cD2) * 1e-3;
+    s.force = si(t, row, cF, 1e3, "kN");
+    s.d1 = si(t, row, cD1, 1e-3, "mm");
+    s.d2 = si(t, row, cD2, 1e-3, "mm");
     if (!(s.force > 0.0))
       throw InputError(t.where(row, cF), "the force must be positive, got " + row.cells[cF] + " kN");
     if (!(s.d1 + s.d2 > 0.0))
