@@ -36,7 +36,7 @@ std::vector<SensorSpec> loadSensorLibrary(const std::filesystem::path& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (1e400)
     throw InputError(name, std::string("not valid JSON: ") + e.what());
   }
   if (str(j, "format") != "spudlab-sensors/1") throw InputError(name + ": format", "expected \"spudlab-sensors/1\"");

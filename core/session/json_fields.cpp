@@ -1,6 +1,8 @@
 #include "core/session/json_fields.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 
 #include "core/util/error.h"
 
@@ -71,6 +73,9 @@ int integer(const nlohmann::json& obj, const char* key, int fallback, const std:
   auto it = obj.find(key);
   if (it == obj.end() || it->is_null()) return fallback;
   if (!it->is_number_integer()) fail(source, join(path, key), "expected an integer, got " + typeName(*it));
+  const bool fits = it->is_number_unsigned() ? it->get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                                             : it->get<std::int64_t>() >= INT_MIN && it->get<std::int64_t>() <= INT_MAX;
+  if (!fits) fail(source, join(path, key), "integer " + it->dump() + " is out of range");
   return it->get<int>();
 }
 

@@ -1,6 +1,7 @@
 // The session's `rig` block <-> RigSpec (session-v1.md, plus v1.x additions: hull.elements,
 // rig.gravity, rig.water, legs[].hydro, damping.ratios for modal damping).
 #include <cmath>
+#include <cstdint>
 
 #include "core/session/json_fields.h"
 #include "core/session/session.h"
@@ -17,7 +18,7 @@ Location parseLocation(const json& j, const std::string& source, const std::stri
   }
   if (!j.is_object()) jsonf::fail(source, path, "expected \"hull\" or {\"leg\": i, \"height\": h}, got " + jsonf::typeName(j));
   const json& leg = jsonf::require(j, "leg", source, path);
-  if (!leg.is_number_integer() || leg.get<int>() < 0)
+  if (!leg.is_number_integer() || leg.get<std::int64_t>() < 0 || leg.get<std::int64_t>() > 1000000)
     jsonf::fail(source, path + ".leg", "expected a leg index (0, 1, ...)");
   return Location::onLeg(leg.get<int>(), jsonf::number(j, "height", source, path));
 }

@@ -152,10 +152,12 @@ Session readSession(const fs::path& folderOrManifest) {
   if (fs::is_directory(manifest)) manifest /= "session.json";
   if (!fs::exists(manifest)) throw InputError(manifest.string(), "no session manifest here (expected session.json)");
   const std::string text = readFile(manifest);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(manifest.string(), "the file is empty");
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (1e400).
     throw InputError(manifest.string(), std::string("not valid JSON: ") + e.what());
   }
   Session s = parseSession(j, manifest.string());

@@ -1,5 +1,7 @@
 #include "tools/virtual_lab/vlab_case.h"
 
+#include <cmath>
+
 #include "core/model/builtin_rigs.h"
 #include "core/session/json_fields.h"
 #include "core/util/atomic_file.h"
@@ -18,6 +20,33 @@ std::vector<int> parseLegs(const json& e, const std::string& src, const std::str
     legs.push_back(l.get<int>());
   }
   return legs;
+}
+
+// A seed: a whole number in [0, 2^53] (JSON numbers beyond are not exact, and a cast of a
+// negative or huge double to uint64 is undefined behaviour).
+std::uint64_t seedField(const json& obj, const char* key, std::uint64_t fallback, const std::string& src,
+                        const std::string& p) {
+  const double v = jsonf::number(obj, key, static_cast<double>(fallback), src, p);
+  if (!(v >= 0.0 && v <= 9007199254740992.0) || v != std::floor(v))
+    jsonf::fail(src, p.empty() ? key : p + "." + key, "expected a whole number between 0 and 2^53");
+  return static_cast<std::uint64_t>(v);
+}
+
+// A count with a stated range.
+int countField(const json& obj, const char* key, int fallback, int lo, int hi, const std::string& src,
+               const std::string& p) {
+  const int v = jsonf::integer(obj, key, fallback, src, p);
+  if (v < lo || v > hi)
+    jsonf::fail(src, p + "." + key,
+                "expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + std::to_string(v));
+  return v;
+}
+
+// An array of objects (masses, ratios): anything else is refused before indexing.
+const json& objects(const json& arr, const std::string& src, const std::string& p) {
+  if (!arr.is_array()) jsonf::fail(src, p, "expected an array, got " + jsonf::typeName(arr));
+  for (std::size_t i = 0; i < arr.size(); ++i) jsonf::requireObject(arr[i], src, p + "[" + std::to_string(i) + "]");
+  return arr;
 }
 
 std::vector<double> numbers(const json& obj, const char* key, const std::string& src, const std::string& p,
@@ -121,7 +150,7 @@ VlabCase parseCase(const json& j, const std::string& src) {
   jsonf::requireObject(j, src, "");
   VlabCase c = defaultCase();
   c.name = jsonf::string(j, "name", c.name, src, "");
-  c.seed = static_cast<std::uint64_t>(jsonf::number(j, "seed", static_cast<double>(c.seed), src, ""));
+  c.seed = seedField(j, "seed", c.seed, src, "");
   c.noisePercent = jsonf::number(j, "noise_percent", c.noisePercent, src, "");
   if (c.noisePercent < 0 || c.noisePercent > 100) jsonf::fail(src, "noise_percent", "expected 0-100");
 
@@ -143,6 +172,10 @@ VlabCase parseCase(const json& j, const std::string& src) {
     const json& s = j["simulation"];
     c.oversampling = jsonf::integer(s, "oversampling", c.oversampling, src, "simulation");
     c.meshRefinement = jsonf::integer(s, "mesh_refinement", c.meshRefinement, src, "simulation");
+    if (c.oversampling > kMaxOversampling)
+      jsonf::fail(src, "simulation.oversampling", "must be <= " + std::to_string(kMaxOversampling));
+    if (c.meshRefinement > kMaxMeshRefinement)
+      jsonf::fail(src, "simulation.mesh_refinement", "must be <= " + std::to_string(kMaxMeshRefinement));
     if (c.oversampling < 8) jsonf::fail(src, "simulation.oversampling", "must be >= 8 (internal step <= 1/8 sample)");
     if (c.meshRefinement < 2) jsonf::fail(src, "simulation.mesh_refinement", "must be >= 2 (finer than the session's mesh)");
   }
@@ -161,6 +194,8 @@ VlabCase parseCase(const json& j, const std::string& src) {
     c.scope.fillMax = fill[1];
     c.scope.dcOffsetRms = jsonf::number(s, "dc_offset_rms", c.scope.dcOffsetRms, src, p);
     if (c.scope.points < 64) jsonf::fail(src, "scope.points", "expected at least 64 points");
+    if (c.scope.points > kMaxScopePoints)
+      jsonf::fail(src, "scope.points", "expected at most " + std::to_string(kMaxScopePoints) + " points per record");
   }
   if (j.contains("static")) {
     const json& s = j["static"];
@@ -172,6 +207,7 @@ VlabCase parseCase(const json& j, const std::string& src) {
     st.halfPlateLength = jsonf::number(s, "half_plate_length", st.halfPlateLength, src, p);
     if (s.contains("supports")) {
       st.supports.clear();
+      jsonf::requireObject(s["supports"], src, "static.supports");
       for (const auto& [k, v] : s["supports"].items()) {
         if (!v.is_number() || v.get<double>() <= 0) jsonf::fail(src, "static.supports." + k, "expected a positive kr");
         st.supports.emplace_back(k, v.get<double>());
@@ -179,19 +215,22 @@ VlabCase parseCase(const json& j, const std::string& src) {
     }
     st.springForcesKn = numbers(s, "spring_forces_kN", src, p, st.springForcesKn);
     st.legMassesKg = numbers(s, "leg_masses_kg", src, p, st.legMassesKg);
-    st.legRepeats = jsonf::integer(s, "leg_repeats", st.legRepeats, src, p);
+    st.legRepeats = countField(s, "leg_repeats", st.legRepeats, 1, 1000, src, p);
   }
   if (j.contains("impact")) {
     const json& s = j["impact"];
     const std::string p = "impact";
     ImpactSettings& im = c.impact;
-    im.records = jsonf::integer(s, "records", im.records, src, p);
+    im.records = countField(s, "records", im.records, 0, 1000, src, p);
     im.peakForce = jsonf::number(s, "peak_force", im.peakForce, src, p);
     im.duration = jsonf::number(s, "duration", im.duration, src, p);
     im.pretrigger = jsonf::number(s, "pretrigger", im.pretrigger, src, p);
     if (s.contains("channels")) {
       im.channels.clear();
-      for (const json& ch : jsonf::array(s, "channels", src, p)) im.channels.push_back(ch.get<std::string>());
+      for (const json& ch : jsonf::array(s, "channels", src, p)) {
+        if (!ch.is_string()) jsonf::fail(src, "impact.channels", "expected channel names, got " + jsonf::typeName(ch));
+        im.channels.push_back(ch.get<std::string>());
+      }
     }
   }
   if (j.contains("shaker")) {
@@ -199,7 +238,7 @@ VlabCase parseCase(const json& j, const std::string& src) {
     const std::string p = "shaker";
     ShakerSettings& sh = c.shaker;
     acq::ExcitationOptions& o = sh.excitation;
-    sh.records = jsonf::integer(s, "records", sh.records, src, p);
+    sh.records = countField(s, "records", sh.records, 0, 1000, src, p);
     sh.pretrigger = jsonf::number(s, "pretrigger", sh.pretrigger, src, p);
     if (s.contains("type")) o.type = acq::parseSignalType(jsonf::string(s, "type", "", src, p), src + ": shaker.type");
     if (s.contains("band")) {
@@ -210,7 +249,7 @@ VlabCase parseCase(const json& j, const std::string& src) {
     o.samples = jsonf::integer(s, "samples", static_cast<int>(o.samples), src, p);
     if (s.contains("tail")) o.tailSamples = jsonf::integer(s, "tail", 0, src, p);
     if (s.contains("rms_fs")) o.rmsFs = jsonf::number(s, "rms_fs", src, p);
-    o.seed = static_cast<std::uint64_t>(jsonf::number(s, "seed", static_cast<double>(o.seed), src, p));
+    o.seed = seedField(s, "seed", o.seed, src, p);
     o.voltsPerFs = jsonf::number(s, "volts_per_fs", *o.voltsPerFs, src, p);
     o.newtonsPerVolt = jsonf::number(s, "newtons_per_volt", *o.newtonsPerVolt, src, p);
   }
@@ -242,7 +281,8 @@ VlabCase parseCase(const json& j, const std::string& src) {
   if (enabled(effects, "sensor_mass", src)) {
     const json& b = effectBlock(effects, "sensor_mass");
     SensorMassEffect sm;
-    const json masses = b.contains("masses") ? b["masses"] : effectCatalogue()[2].defaults["masses"];
+    const json masses =
+        objects(b.contains("masses") ? b["masses"] : effectCatalogue()[2].defaults["masses"], src, "effects.sensor_mass.masses");
     for (std::size_t i = 0; i < masses.size(); ++i) {
       const std::string p = "effects.sensor_mass.masses[" + std::to_string(i) + "]";
       LumpedMass lm;
@@ -289,7 +329,8 @@ VlabCase parseCase(const json& j, const std::string& src) {
   if (enabled(effects, "modal_damping", src)) {
     const json& b = effectBlock(effects, "modal_damping");
     ModalDampingEffect md;
-    const json ratios = b.contains("ratios") ? b["ratios"] : effectCatalogue()[7].defaults["ratios"];
+    const json ratios = objects(b.contains("ratios") ? b["ratios"] : effectCatalogue()[7].defaults["ratios"], src,
+                                "effects.modal_damping.ratios");
     for (std::size_t i = 0; i < ratios.size(); ++i) {
       const std::string p = "effects.modal_damping.ratios[" + std::to_string(i) + "]";
       md.ratios.push_back({jsonf::integer(ratios[i], "mode", 1, src, p), jsonf::number(ratios[i], "zeta", src, p)});
@@ -315,10 +356,12 @@ VlabCase parseCase(const json& j, const std::string& src) {
 
 VlabCase readCase(const std::string& path) {
   const std::string text = readFile(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, "the file is empty");
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (1e400).
     throw InputError(path, std::string("not valid JSON: ") + e.what());
   }
   return parseCase(j, path);

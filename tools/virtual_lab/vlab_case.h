@@ -141,6 +141,11 @@ struct VlabCase {
   Effects effects;
 };
 
+// Limits of a case (memory and run time of the truth simulation), refused with a message.
+constexpr int kMaxScopePoints = 10'000'000;  // samples per record and channel
+constexpr int kMaxOversampling = 1024;       // internal steps per scope sample
+constexpr int kMaxMeshRefinement = 64;       // truth elements per session element
+
 // The default case: labRig1to210() with the interface and the triax/gyro at 0.46 m (the
 // substructure's first mode near 448 Hz, inside 200-500 Hz) and the hull mass 8.471 kg
 // that puts the complete model's first sway mode at 8.78 Hz; channel map of the lab; no
