@@ -4,6 +4,7 @@
 #include <sndfile.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -149,6 +150,10 @@ WavData readWav(const std::filesystem::path& path) {
   SF_INFO info{};
   SNDFILE* sf = sf_open(path.c_str(), SFM_READ, &info);
   if (!sf) throw InputError(path.string(), std::string("cannot read the sound file: ") + sf_strerror(nullptr));
+  struct Closer {
+    SNDFILE* f;
+    ~Closer() { sf_close(f); }
+  } closer{sf};
   WavData d;
   d.rateHz = info.samplerate;
   d.channels = info.channels;
@@ -156,15 +161,48 @@ WavData readWav(const std::filesystem::path& path) {
   d.sndfileFormat = info.format;
   d.container = containerName(info.format & SF_FORMAT_TYPEMASK);
   d.sampleFormat = subtypeName(info.format & SF_FORMAT_SUBMASK);
-  // libsndfile interleaves channels frame by frame: read into a channels x frames
-  // column-major buffer and transpose.
-  Eigen::MatrixXd interleaved(d.channels, d.frames);
-  const sf_count_t got = sf_readf_double(sf, interleaved.data(), info.frames);
-  sf_close(sf);
+  if (info.channels < 1) throw InputError(path.string(), "the sound file has no channels");
+  if (info.samplerate < 1) throw InputError(path.string(), "the sound file states no sample rate");
+  if (info.frames <= 0) throw InputError(path.string(), "the sound file holds no samples (0 frames)");
+  if (info.frames > kMaxWavSamples / info.channels)
+    throw InputError(path.string(), "the sound file states " + std::to_string(info.frames) + " frames of " +
+                                        std::to_string(info.channels) + " channel(s), more than the " +
+                                        std::to_string(kMaxWavSamples) + " samples SpudLab reads");
+  // Read in blocks, so that memory follows the samples actually there, not the length a
+  // damaged header claims. libsndfile interleaves channels frame by frame: the buffer is
+  // channels x frames column-major, transposed at the end.
+  std::vector<double> buf;
+  constexpr sf_count_t kBlock = 65536;
+  sf_count_t got = 0;
+  while (got < info.frames) {
+    const sf_count_t want = std::min(kBlock, info.frames - got);
+    buf.resize(static_cast<std::size_t>((got + want) * info.channels));
+    const sf_count_t n = sf_readf_double(sf, buf.data() + got * info.channels, want);
+    got += std::max<sf_count_t>(n, 0);
+    if (n < want) break;
+  }
   if (got != info.frames)
     throw InputError(path.string(), "the file ends early: read " + std::to_string(got) + " of " +
                                         std::to_string(info.frames) + " frames");
-  d.samples = interleaved.transpose();
+  d.samples = Eigen::Map<const Eigen::MatrixXd>(buf.data(), d.channels, d.frames).transpose();
+  // libsndfile clamps a chunk that claims more bytes than the file holds and notes it in
+  // its log as "data : 2147483392 (should be 128)".
+  std::string log(4096, '\0');
+  sf_command(sf, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
+  log.resize(std::strlen(log.c_str()));
+  for (std::size_t a = 0; a < log.size();) {
+    const std::size_t b = std::min(log.find('\n', a), log.size());
+    const std::string line = log.substr(a, b - a);
+    const auto colon = line.find(" : "), should = line.find(" (should be ");
+    if (colon != std::string::npos && should != std::string::npos && line.back() == ')') {
+      std::string chunk = line.substr(0, colon);
+      chunk.erase(chunk.find_last_not_of(' ') + 1);
+      d.warnings.push_back("the " + chunk + " chunk states " + line.substr(colon + 3, should - colon - 3) +
+                           " bytes but the file holds " + line.substr(should + 12, line.size() - should - 13) +
+                           " (a truncated copy?); the " + std::to_string(d.frames) + " frames present were read");
+    }
+    a = b + 1;
+  }
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "acquisition/excitation/excitation_options.h"
 
@@ -29,10 +30,18 @@ struct WavData {
   std::string container;      // "wav", "wavex", "aiff", ... or libsndfile's name
   std::string sampleFormat;   // "pcm16", "pcm24", "pcm32", "pcm8", "float", "double" or libsndfile's name
   Eigen::MatrixXd samples;    // frames x channels, FS units (libsndfile's normalisation)
+  // What was accepted but should be known: a chunk whose stated size exceeds the file (a
+  // truncated copy; the frames present are read).
+  std::vector<std::string> warnings;
 };
 
+// The most samples (frames x channels) readWav accepts: 2^27, 1 GiB of doubles (a drive
+// file at 2 kS/s holds ~10^5).
+constexpr long long kMaxWavSamples = 1LL << 27;
+
 // Reads a whole file. Throws spud::InputError naming the path when libsndfile cannot
-// open it (with its reason) or the read falls short.
+// open it (with its reason), when it holds no samples (0 frames), when it states more
+// than kMaxWavSamples samples, or when the read falls short of the stated length.
 WavData readWav(const std::filesystem::path& path);
 
 }  // namespace spud::acq

@@ -24,6 +24,7 @@ WavReport analyzeWav(const std::filesystem::path& path, const WavReportOptions& 
   r.frames = d.frames;
   r.container = d.container;
   r.sampleFormat = d.sampleFormat;
+  r.warnings = d.warnings;
   for (int c = 0; c < d.channels; ++c) {
     WavChannelReport ch;
     const Eigen::VectorXd x = d.samples.col(c);

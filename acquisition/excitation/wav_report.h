@@ -25,6 +25,7 @@ struct WavReport {
   std::string sampleFormat;  // "pcm16", "pcm24", "float", ...
   double durationSeconds() const { return rateHz > 0 ? static_cast<double>(frames) / rateHz : 0.0; }
   std::vector<WavChannelReport> channel;  // one per channel
+  std::vector<std::string> warnings;      // readWav's (a truncated file, ...)
 };
 
 struct WavReportOptions {

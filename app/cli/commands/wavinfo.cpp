@@ -59,6 +59,7 @@ int runWavinfo(const CliArgs& a, std::ostream& out, std::ostream&) {
     nlohmann::json chans = nlohmann::json::array();
     for (const auto& c : r.channel) chans.push_back(channelJson(c));
     if (r.channels > 1) j["channel"] = chans;
+    j["warnings"] = r.warnings;
     std::error_code ec;
     if (std::filesystem::is_regular_file(sidecarPath, ec)) {
       try {
@@ -81,6 +82,7 @@ int runWavinfo(const CliArgs& a, std::ostream& out, std::ostream&) {
         << "\n";
   }
   if (std::filesystem::exists(sidecarPath)) out << "  sidecar: " << sidecarPath.string() << "\n";
+  for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
   return 0;
 }
 
