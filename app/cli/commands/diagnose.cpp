@@ -1,0 +1,59 @@
+// spudlab-cli diagnose: the sim-to-real gap diagnosis of a session (issue 8): where the
+// model and the measurements disagree, which candidate effect explains it on held-out
+// data, and how far the gap shrinks with it.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/command_registry.h"
+#include "calibration/diagnosis/diagnosis.h"
+#include "calibration/diagnosis/diagnosis_json.h"
+#include "core/util/error.h"
+
+namespace spud::cli {
+namespace {
+
+int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (args.positionals().size() != 1) throw UsageError{"give one session folder"};
+  const Session s = readSession(args.positionals()[0]);
+  diag::DiagnosisOptions o;
+  o.effects = args.option("effects", "all");
+  o.folds = static_cast<int>(args.integer("folds", 5));
+  o.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
+  if (const auto list = args.option("records")) {
+    std::stringstream in(*list);
+    for (std::string item; std::getline(in, item, ',');) o.records.push_back(item);
+  }
+  o.jobs = static_cast<int>(args.integer("jobs", 1));
+  const diag::DiagnosisReport r = diag::diagnose(s, o);
+  auto doc = diag::diagnosisJson(r);
+  doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.flag("json")) {
+    out << doc.dump(2) << "\n";
+    return 0;
+  }
+  out << "Stages:\n";
+  for (const auto& g : r.stages) {
+    out << "  " << g.stage << ": " << (g.significant ? "GAP" : "at the noise floor") << " (z = " << g.z << ")\n";
+    for (const auto& d : g.details) out << "    " << d << "\n";
+  }
+  if (!r.location.region.empty()) out << "Gap located: " << r.location.region << "\n";
+  out << "Candidates (best first):\n";
+  for (const auto& c : r.candidates)
+    out << "  " << c.name() << ": " << c.parameter << " = " << c.value << " " << c.unit << ", held-out shrink "
+        << c.heldoutShrinkPct << "%" << (c.significant ? " (significant)" : "") << "\n";
+  for (const auto& n : r.notTested) out << "  " << n.effect << ": not tested: " << n.reason << "\n";
+  out << "Verdict: " << r.verdict.sentence << "\n";
+  return 0;
+}
+
+const bool registered = registerCommand(
+    {"diagnose", "sim-to-real gap diagnosis: where the model disagrees, which effect explains it, held-out shrink",
+     "diagnose SESSION [--effects all|name,...] [--folds K] [--seed S] [--records F1,F2,...] [--jobs J] [--json]",
+     {"json"}, {"effects", "folds", "seed", "jobs", "records"}, &runDiagnose});
+
+}  // namespace
+}  // namespace spud::cli

@@ -1,0 +1,110 @@
+#pragma once
+// Sim-to-real gap diagnosis (issue 8): where the session's model and its measurements
+// disagree (the gap map), which unmodelled effect of the candidate library explains it,
+// and how far the gap shrinks once that effect is added, measured on data the fit never
+// saw: shaker records of other force signals (k-fold) and other test stages.
+//
+// Gap measures, each with its own noise floor so that "no gap" can be said:
+//  - static and impact stages: normalised residuals (model - measured) / u, with u the
+//    measurement's standard uncertainty; z = (chi2 - n) / sqrt(2 n).
+//  - dynamic stage (shaker records): the residual of the substructure prediction
+//    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
+//    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum
+//    S_rr S_ff / n_eff / sum |S_yf|^2 (what noise alone leaves), z = (gap / floor - 1)
+//    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent).
+// A candidate's held-out z is compared with the baseline's on the same data; the shrink
+// is 100 (1 - z_after / z_before) over the stages where the baseline gap is significant.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/diagnosis/effect_library.h"
+#include "calibration/diagnosis/instrument_residual.h"
+#include "calibration/model/model_calibration.h"
+#include "core/session/session.h"
+
+namespace spud::diag {
+
+struct DiagnosisOptions {
+  std::string effects = "all";
+  int folds = 5;
+  std::uint64_t seed = 1;
+  int jobs = 1;                // candidates evaluated in parallel (capped at the cores)
+  double bandWidthHz = 25.0;   // gap-map bands, from 0 to Nyquist
+  double significanceZ = 3.0;  // a gap or a shrink below this many noise sigmas is noise
+  ResidualOptions residual;
+  std::vector<std::string> records;  // labels to use (empty: all)
+};
+
+struct MapCell {
+  std::string stage, channel;
+  double loHz = 0.0, hiHz = 0.0;
+  double gap = 0.0, noiseFloor = 0.0;
+  double residualEnergy = 0.0;  // sum S_rr / sum S_yy
+  double psdLogRatio = 0.0;     // log10(sum S_yy / sum S_ss)
+  double coherence = 0.0;       // mean |S_rf|^2 / (S_rr S_ff): residual coherence with the force
+  bool significant = false;
+};
+
+struct StageGap {
+  std::string stage;
+  int measurements = 0;
+  double gap = 0.0, noiseFloor = 0.0;  // static/impact: chi2/n and 1
+  double z = 0.0;
+  bool significant = false;
+  std::vector<std::string> details;  // one line per measurement
+};
+
+struct GapLocation {
+  std::string stage;
+  std::vector<std::string> channels;
+  double loHz = 0.0, hiHz = 0.0;
+  std::string region;
+};
+
+struct CandidateResult {
+  std::string effect, channel, parameter, unit;
+  double value = 0.0, stdError = 0.0;
+  std::vector<std::string> fittedOn, checkedOn;  // stages
+  double trainGap = 0.0, heldoutGap = 0.0;       // held-out: total z after
+  double heldoutBefore = 0.0;                    // the baseline's total z on the same data
+  double heldoutShrinkPct = 0.0;
+  bool significant = false;
+  bool validated = true;  // false: no held-out data the effect can change
+  double bic = 0.0, bicBaseline = 0.0;
+  double supportKrAfter = 0.0;
+  std::vector<std::string> atBound;  // fitted unknowns that ended at a search bound (support_kr, the effect's)
+  std::map<std::string, double> stageZAfter, stageZBefore;
+  std::vector<MapCell> mapAfter;
+  std::string name() const { return channel.empty() ? effect : effect + "(" + channel + ")"; }
+};
+
+struct DiagnosisReport {
+  std::vector<StageGap> stages;
+  std::vector<MapCell> map;
+  double dynamicGap = 0.0, dynamicFloor = 0.0;
+  GapLocation location;
+  std::vector<double> recordKr, recordKrSe;  // per-record identification with the session's model
+  double krScatterChi2 = 0.0;  // of the per-record kr about their mean, in their SEs
+  int krScatterDof = 0;
+  double supportKrStatic = 0.0, supportKrBefore = 0.0;
+  std::vector<CandidateResult> candidates;  // best first
+  std::vector<NotTested> notTested;
+  struct Verdict {
+    std::string effect;  // "<name>", "none" or "unexplained"
+    std::string sentence;
+    double heldoutShrinkPct = 0.0;
+    double supportKrBefore = 0.0, supportKrAfter = 0.0;
+    std::vector<std::string> equallyLikely;
+    std::optional<std::string> discriminatingMeasurement;
+    std::string revealingStage;
+  } verdict;
+  std::vector<std::string> notes;
+};
+
+// Runs the whole diagnosis on a session. Throws InputError for sessions it cannot
+// diagnose (no identification block, no force channel, records too short).
+DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o);
+
+}  // namespace spud::diag

@@ -1,0 +1,115 @@
+#include "calibration/diagnosis/instrument_residual.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/dsp/fft.h"
+#include "core/util/error.h"
+
+namespace spud::diag {
+
+using C = std::complex<double>;
+
+InstrumentResidual::InstrumentResidual(const ident::SubstructureRecord& rec, const ResidualOptions& o) {
+  label_ = rec.label;
+  fs_ = rec.sampleRate;
+  n_ = rec.interface.cols();
+  if (rec.force.size() != n_)
+    throw InputError("shaker record " + rec.label,
+                     "the diagnosis needs the hull force channel as its instrument (a quantity \"force\" channel in the session)");
+  first_ = static_cast<Eigen::Index>(std::lround(o.skipSeconds * fs_));
+  last_ = n_ - static_cast<Eigen::Index>(std::lround(o.endTrimSeconds * fs_));
+  const Eigen::Index W = o.segment;
+  for (Eigen::Index s = first_; s + W <= last_; s += W / 2) starts_.push_back(s);
+  if (starts_.size() < 4)
+    throw InputError("shaker record " + rec.label, "too short for the diagnosis: " + std::to_string(n_) + " samples give " +
+                                                       std::to_string(starts_.size()) + " Welch segments of " +
+                                                       std::to_string(W) + " after skip_seconds (at least 4 needed)");
+  // Circular convolution is enough: the response to the record's last samples wraps onto
+  // its first `skipSeconds`, which are excluded anyway (at least 5 decay time constants).
+  nfft_ = dsp::fastFftLength(n_ + first_);
+  A_.resize(3, nfft_ / 2 + 1);
+  Y_.resize(rec.internal.rows(), nfft_ / 2 + 1);
+  for (int c = 0; c < 3; ++c) A_.row(c) = dsp::rfft(rec.interface.row(c).transpose(), nfft_).transpose();
+  for (Eigen::Index j = 0; j < rec.internal.rows(); ++j) Y_.row(j) = dsp::rfft(rec.internal.row(j).transpose(), nfft_).transpose();
+  window_.resize(W);
+  for (Eigen::Index i = 0; i < W; ++i) window_[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(W));
+  scale_ = 2.0 / (fs_ * window_.squaredNorm() * static_cast<double>(starts_.size()));
+  F_.resize(W / 2 + 1, static_cast<Eigen::Index>(starts_.size()));
+  for (size_t s = 0; s < starts_.size(); ++s)
+    F_.col(static_cast<Eigen::Index>(s)) = dsp::rfft(rec.force.segment(starts_[s], W).cwiseProduct(window_), W);
+}
+
+ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double loHz, double hiHz) const {
+  const Eigen::Index L = nfft_ / 2 + 1, W = window_.size();
+  const double df = fs_ / static_cast<double>(nfft_), dfw = fs_ / static_cast<double>(W);
+  const bool limited = loHz > 0.0 || hiHz < fs_ / 2.0;
+  const Eigen::Index k0 = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil(loHz / df)));
+  const Eigen::Index k1 = std::min<Eigen::Index>(L - 2, static_cast<Eigen::Index>(std::floor(hiHz / df)));
+  Eigen::VectorXd omega(k1 - k0 + 1);
+  for (Eigen::Index k = k0; k <= k1; ++k) omega[k - k0] = 2.0 * std::numbers::pi * df * static_cast<double>(k);
+  std::vector<Eigen::MatrixXcd> T;
+  m.model->transfer(m.parameters, omega, T);
+  const Eigen::Index J = Y_.rows();
+  // Band-limited measured, residual and simulated time series.
+  Eigen::MatrixXd y(J, n_), r(J, n_);
+  Eigen::VectorXcd Yb(L), Rb(L);
+  for (Eigen::Index j = 0; j < J; ++j) {
+    Yb.setZero();
+    Rb.setZero();
+    for (Eigen::Index k = k0; k <= k1; ++k) {
+      const double w = omega[k - k0];
+      C sim = 0.0;
+      for (int c = 0; c < 3; ++c) sim += T[static_cast<size_t>(k - k0)](j, c) * A_(c, k) / (m.gain ? m.gain(c, w) : C(1.0));
+      if (m.gain) sim *= m.gain(3 + static_cast<int>(j), w);
+      Yb[k] = Y_(j, k);
+      Rb[k] = Y_(j, k) - sim;
+    }
+    y.row(j) = dsp::irfft(Yb, nfft_).head(n_).transpose();
+    r.row(j) = dsp::irfft(Rb, nfft_).head(n_).transpose();
+  }
+  // Welch lines inside the band, one line clear of its edges when band-limited.
+  std::vector<Eigen::Index> lines;
+  for (Eigen::Index q = 1; q < W / 2; ++q) {
+    const double f = dfw * static_cast<double>(q);
+    if (!limited || (f >= loHz + dfw && f <= hiHz - dfw)) lines.push_back(q);
+  }
+  const Eigen::Index nl = static_cast<Eigen::Index>(lines.size());
+  ResidualSpectra out;
+  out.freqHz.resize(nl);
+  out.Srf = Eigen::MatrixXcd::Zero(J, nl);
+  out.Syf = Eigen::MatrixXcd::Zero(J, nl);
+  out.Srr = Eigen::MatrixXd::Zero(J, nl);
+  out.Syy = Eigen::MatrixXd::Zero(J, nl);
+  out.Sss = Eigen::MatrixXd::Zero(J, nl);
+  out.Sff = Eigen::VectorXd::Zero(nl);
+  for (Eigen::Index i = 0; i < nl; ++i) out.freqHz[i] = dfw * static_cast<double>(lines[static_cast<size_t>(i)]);
+  for (size_t s = 0; s < starts_.size(); ++s) {
+    const Eigen::VectorXcd& F = F_.col(static_cast<Eigen::Index>(s));
+    for (Eigen::Index i = 0; i < nl; ++i) out.Sff[i] += std::norm(F[lines[static_cast<size_t>(i)]]);
+    for (Eigen::Index j = 0; j < J; ++j) {
+      const Eigen::VectorXd ys = y.row(j).segment(starts_[s], W).transpose().cwiseProduct(window_);
+      const Eigen::VectorXd rs = r.row(j).segment(starts_[s], W).transpose().cwiseProduct(window_);
+      const Eigen::VectorXcd YS = dsp::rfft(ys, W), RS = dsp::rfft(rs, W), SS = YS - RS;
+      for (Eigen::Index i = 0; i < nl; ++i) {
+        const Eigen::Index q = lines[static_cast<size_t>(i)];
+        out.Srf(j, i) += RS[q] * std::conj(F[q]);
+        out.Syf(j, i) += YS[q] * std::conj(F[q]);
+        out.Srr(j, i) += std::norm(RS[q]);
+        out.Syy(j, i) += std::norm(YS[q]);
+        out.Sss(j, i) += std::norm(SS[q]);
+      }
+    }
+  }
+  out.Srf *= scale_;
+  out.Syf *= scale_;
+  out.Srr *= scale_;
+  out.Syy *= scale_;
+  out.Sss *= scale_;
+  out.Sff *= scale_;
+  // Hann at 50% overlap: adjacent segments correlate by 0.167 in the variance.
+  out.nEff = static_cast<double>(starts_.size()) / (1.0 + 2.0 * 0.167 * 0.167);
+  return out;
+}
+
+}  // namespace spud::diag

@@ -1,0 +1,67 @@
+#pragma once
+// The dynamic-stage residual of the diagnosis: what the substructure model cannot explain
+// in one shaker record, measured against an instrument outside the substructure (the
+// hull force). The model predicts the measured internal accelerations from the measured
+// interface accelerations with exact transfer functions on the zero-padded record
+// spectrum; the residual r = y - y_sim is then cross-correlated with the force by Welch
+// averaging. Measurement noise on any substructure channel is uncorrelated with the
+// force, so E[S_rf] = 0 when the model is right, whatever the noise (the errors-in-
+// variables trap of issue 6 does not bias it), and Var(S_rf) = S_rr S_ff / n_eff gives
+// the noise floor from the data themselves.
+#include <Eigen/Core>
+#include <complex>
+#include <functional>
+#include <vector>
+
+#include "core/identification/record.h"
+#include "core/identification/reduced_substructure.h"
+
+namespace spud::diag {
+
+struct ResidualOptions {
+  double skipSeconds = 0.4;     // start excluded (unknown initial state)
+  double endTrimSeconds = 0.05; // end excluded (band-limited reconstruction rings there)
+  Eigen::Index segment = 256;   // Welch segment (Hann, 50% overlap)
+};
+
+// The prediction of one record's measured outputs. `gain(row, omega)`: the channel's own
+// dynamics, measured = gain * true; rows 0..2 are the interface inputs, 3.. the outputs.
+struct DynamicPrediction {
+  const ident::ReducedSubstructure* model = nullptr;
+  ident::SubstructureParameters parameters;
+  std::function<std::complex<double>(int row, double omega)> gain;  // empty: 1
+};
+
+// Welch spectra of the residual over a band (the residual is band-limited to it).
+struct ResidualSpectra {
+  Eigen::VectorXd freqHz;  // Welch lines inside the band
+  Eigen::MatrixXcd Srf;    // outputs x lines: residual x instrument
+  Eigen::MatrixXcd Syf;    // measured output x instrument
+  Eigen::MatrixXd Srr, Syy, Sss;  // residual, measured and simulated auto-PSD
+  Eigen::VectorXd Sff;
+  double nEff = 1.0;       // equivalent number of independent averages
+};
+
+class InstrumentResidual {
+ public:
+  // Throws InputError naming the record when it has no instrument or is too short.
+  InstrumentResidual(const ident::SubstructureRecord& rec, const ResidualOptions& o);
+
+  ResidualSpectra spectra(const DynamicPrediction& m, double loHz, double hiHz) const;
+  double sampleRate() const { return fs_; }
+  Eigen::Index outputs() const { return Y_.rows(); }
+  const std::string& label() const { return label_; }
+
+ private:
+
+  std::string label_;
+  double fs_ = 0.0;
+  Eigen::Index n_ = 0, nfft_ = 0, first_ = 0, last_ = 0;
+  Eigen::MatrixXcd A_, Y_;           // record spectra (zero-padded)
+  Eigen::VectorXd window_;
+  std::vector<Eigen::Index> starts_;  // Welch segment starts
+  Eigen::MatrixXcd F_;                // instrument segment spectra: lines x segments
+  double scale_ = 0.0;                // one-sided PSD scale
+};
+
+}  // namespace spud::diag

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Diagnosis study (issue 8, a benchmark, not a test): virtual-lab sessions whose
+unmodelled effect is known only to the truth file, each diagnosed by `spudlab-cli
+diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink table.
+
+    scripts/diagnosis-study.py --cli build/app/cli/spudlab-cli --out /tmp/study \
+        [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2]
+
+Magnitude 1 is the virtual lab's default of each effect; 0 and 2 are milder and
+stronger. Null cases (no effect) run once per seed.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+TRUE_KR = 550.0  # the virtual lab's support A spring (statics.supports)
+
+# effect -> (parameter shown, [three magnitudes as effect blocks])
+EFFECTS = {
+    "leg_support_joint": ("kr", [{"kr": k} for k in (3e4, 1e4, 3e3)]),
+    "leg_hull_joint": ("kr", [{"kr": k} for k in (3e4, 1e4, 3e3)]),
+    "sensor_mass": ("mass", [{"masses": [{"at": {"leg": 0, "height": h}, "mass": m} for h in (0.46, 0.286, 0.143)]}
+                             for m in (0.006, 0.012, 0.024)]),
+    "sensor_dynamics": ("gyro_lowpass_hz", [{"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": f, "accel_highpass_hz": 0.5}
+                                            for f in (1600.0, 800.0, 400.0)]),
+    "channel_skew": ("delay", [{"channel": "CH5", "delay": d} for d in (6.5e-5, 1.3e-4, 2.6e-4)]),
+    "support_translation": ("kx", [{"kx": k} for k in (4e5, 2e5, 1e5)]),
+    "hull_mass": ("factor", [{"factor": f} for f in (1.025, 1.05, 1.10)]),
+    "sensor_position": ("offset", [{"channel": "CH5", "offset": o} for o in (0.005, 0.01, 0.02)]),
+    "modal_damping": ("zeta", [{"ratios": [{"mode": 1, "zeta": z}], "zeta_other": 0.005} for z in (0.0075, 0.01, 0.02)]),
+    "support_friction": ("moment", [{"legs": [0], "moment": m} for m in (0.01, 0.02, 0.04)]),
+}
+
+
+def truth_value(effect, block):
+    p = EFFECTS[effect][0]
+    if effect == "sensor_mass":
+        return block["masses"][0]["mass"]
+    if effect == "modal_damping":
+        return block["ratios"][0]["zeta"]
+    return block.get(p)
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(" ".join(cmd) + " failed:\n" + r.stderr)
+    return r.stdout
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cli", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--magnitudes", default="1")
+    ap.add_argument("--seeds", default="1")
+    ap.add_argument("--records", type=int, default=4)
+    ap.add_argument("--points", type=int, default=4000)
+    ap.add_argument("--noise", type=float, default=5.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--effects", default=",".join(EFFECTS))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    cases = []
+    for seed in [int(s) for s in a.seeds.split(",")]:
+        cases.append(("none", None, None, seed))
+        for e in a.effects.split(","):
+            for m in [int(x) for x in a.magnitudes.split(",")]:
+                cases.append((e, m, EFFECTS[e][1][m], seed))
+    rows = []
+    for effect, mag, block, seed in cases:
+        name = f"{effect}-m{mag}-s{seed}" if block else f"none-s{seed}"
+        case = {"name": name, "seed": seed, "noise_percent": a.noise, "scope": {"points": a.points},
+                "shaker": {"records": a.records, "seed": seed}, "impact": {"records": 1}}
+        if block:
+            case["effects"] = {effect: block}
+        cpath = os.path.join(a.out, name + ".case.json")
+        with open(cpath, "w") as f:
+            json.dump(case, f)
+        sess = os.path.join(a.out, name)
+        run([a.cli, "vlab", cpath, "--out", sess, "--truth", os.path.join(a.out, name + ".truth.json"), "--force"])
+        t0 = time.time()
+        d = json.loads(run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"]))
+        v = d["verdict"]
+        top = d["candidates"][0] if d["candidates"] else {}
+        value = None
+        if top and top["effect"] == effect:
+            value = list(top["parameters"].values())[0]
+        row = {"case": name, "true": effect, "verdict": v["effect"], "revealing_stage": v["revealing_stage"],
+               "top": top.get("effect"), "value": value, "truth": truth_value(effect, block) if block else None,
+               "shrink_pct": v["heldout_shrink_pct"], "kr_before": v["support_kr_before"], "kr_after": v["support_kr_after"],
+               "equally_likely": v["equally_likely"], "location": d["baseline"]["location"]["region"],
+               "stages_z": {k: s["z"] for k, s in d["baseline"]["stages"].items()}, "seconds": time.time() - t0}
+        rows.append(row)
+        print(json.dumps(row), flush=True)
+    with open(os.path.join(a.out, "study.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    # Confusion matrix (true effect -> verdict's effect name without the channel).
+    print("\n| case | verdict | stage | parameter (fitted / truth) | held-out shrink % | kr before -> after (truth 550) | s |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        par = f"{r['value']:.4g} / {r['truth']:.4g}" if r["value"] is not None and r["truth"] is not None else "-"
+        print(f"| {r['case']} | {r['verdict']} | {r['revealing_stage']} | {par} | {r['shrink_pct']:.1f} | "
+              f"{r['kr_before']:.1f} -> {r['kr_after']:.1f} | {r['seconds']:.0f} |")
+    hits = sum(1 for r in rows if r["verdict"].split("(")[0] == r["true"])
+    print(f"\nverdict = true effect in {hits} of {len(rows)} cases")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,93 @@
+// spudlab-cli diagnose end to end (issue 8, the CI-sized check): on virtual-lab sessions
+// whose unmodelled effect is in the truth only, the verdict names it, recovers its
+// parameter within 25%, the held-out gap shrinks by at least half and the support
+// fixity after correction is within 3% of the truth. The full study over every effect,
+// magnitudes and seeds is scripts/diagnosis-study.py (a benchmark).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.h"
+#include "support/expect_close.h"
+
+namespace spud {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr double kTruthSupportKr = 550.0;  // the virtual lab's support A spring
+
+json diagnose(const std::string& args) {
+  const test::CliRun r = test::runCli("diagnose " + args + " --jobs 2 --json");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  return json::parse(r.out);
+}
+
+const json& candidate(const json& d, const std::string& effect) {
+  for (const json& c : d["candidates"])
+    if (c["effect"] == effect) return c;
+  throw std::runtime_error("no candidate " + effect);
+}
+
+// The bundled demo campaign: a leg-to-hull joint of 1e4 N m/rad that session.json omits.
+// It lies above the instrumented substructure: the static and impact stages reveal it and
+// the shaker records cannot (their residual changes with it by nothing).
+TEST(DiagnoseCli, DemoCampaignsHullJointIsFoundFromTheStaticAndImpactStages) {
+  const json d = diagnose(test::resourcePath("sessions/demo") +
+                          " --records F1,F2,F3,F4 --folds 2 --effects leg_hull_joint,leg_support_joint,channel_skew");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "leg_hull_joint") << v["sentence"];
+  EXPECT_TRUE(d["baseline"]["stages"]["static"]["significant"].get<bool>());
+  EXPECT_NE(d["baseline"]["location"]["stage"], "dynamic");
+  const json& c = candidate(d, "leg_hull_joint");
+  EXPECT_NEAR(c["parameters"]["kr"].get<double>(), 1e4, 0.25e4);
+  EXPECT_FALSE(c["stage_z_after"].contains("dynamic"));
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  // The support joint would soften the shaker records' substructure, which they deny.
+  EXPECT_LT(candidate(d, "leg_support_joint")["heldout_shrink_pct"].get<double>(), 20.0);
+}
+
+// A gyro with a first-order low-pass at 800 Hz: a phase lag inside the band that drags
+// the plain identification's fixity far off (-40% here).
+TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
+  const fs::path dir = test::processTempDir("diagnose-sd");
+  const fs::path cse = dir / "case.json";
+  std::ofstream(cse) << R"({"name": "gyro low-pass", "seed": 3, "noise_percent": 5, "scope": {"points": 4000},
+    "shaker": {"records": 4}, "impact": {"records": 1},
+    "effects": {"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}}})";
+  const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
+                                      (dir / "truth.json").string() + " --force");
+  ASSERT_EQ(g.rc, 0) << g.out;
+  const json d = diagnose((dir / "s").string() + " --folds 4 --effects sensor_dynamics,channel_skew,leg_hull_joint");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "sensor_dynamics(CH4)") << v["sentence"];
+  EXPECT_TRUE(d["baseline"]["stages"]["dynamic"]["significant"].get<bool>());
+  EXPECT_EQ(d["baseline"]["location"]["stage"], "dynamic");
+  const json& c = candidate(d, "sensor_dynamics");
+  EXPECT_NEAR(c["parameters"]["gyro_lowpass_hz"].get<double>(), 800.0, 200.0);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  EXPECT_GT(std::abs(v["support_kr_before"].get<double>() - kTruthSupportKr), 0.1 * kTruthSupportKr);
+  fs::remove_all(dir);
+}
+
+TEST(DiagnoseCli, BadRequestsAreRefusedWithAMessage) {
+  const std::string demo = test::resourcePath("sessions/demo");
+  test::CliRun r = test::runCli("diagnose " + demo + " --effects hull_joint", "&1");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("unknown effect 'hull_joint'"), std::string::npos) << r.out;
+  r = test::runCli("diagnose " + demo + " --folds 1", "&1");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("at least 2 folds"), std::string::npos) << r.out;
+  r = test::runCli("diagnose " + demo + " --records F1", "&1");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("at least 2 shaker records"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace spud
