@@ -1,0 +1,94 @@
+// The fuzz targets' findings stay fixed. Each crash input found by a libFuzzer run is kept
+// in inputs/<target>/ and replayed here through the target's own body (a finding aborts
+// or throws something other than spud::Error), together with the seed corpus of every
+// target; the inputs whose fix is a clear refusal also have their exact message checked.
+// To add a finding: copy the crash-<sha> file from the run's -artifact_prefix folder into
+// inputs/<target>/ under a name that says what it is, fix the reader, add its message.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "calibration/static/springs_csv.h"
+#include "core/session/session.h"
+#include "core/util/error.h"
+#include "tests/fuzz/fuzz_support.h"
+#include "tools/virtual_lab/vlab_case.h"
+
+using namespace spud;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Body = int (*)(const std::uint8_t*, std::size_t);
+
+std::string bytesOf(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+
+// Replays every file of `dir` (if it exists); returns how many.
+int replay(const fs::path& dir, Body body) {
+  int n = 0;
+  if (!fs::is_directory(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string b = bytesOf(e.path());
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(body(reinterpret_cast<const std::uint8_t*>(b.data()), b.size()));
+    ++n;
+  }
+  return n;
+}
+
+void replayTarget(const std::string& target, Body body) {
+  const int seeds = replay(fs::path(SPUDLAB_FUZZ_CORPUS_DIR) / target, body);
+  replay(fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / target, body);
+  EXPECT_GT(seeds, 0) << "no seed corpus for " << target;
+  body(nullptr, 0);  // libFuzzer always tries the empty input first
+}
+
+std::string input(const std::string& rel) { return (fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / rel).string(); }
+
+template <class F>
+std::string messageOf(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(FuzzReplay, ScopeCsv) { replayTarget("scope_csv", fuzz::runScopeCsv); }
+TEST(FuzzReplay, SessionJson) { replayTarget("session_json", fuzz::runSessionJson); }
+TEST(FuzzReplay, StaticTables) { replayTarget("static_tables", fuzz::runStaticTables); }
+TEST(FuzzReplay, Wav) { replayTarget("wav", fuzz::runWav); }
+TEST(FuzzReplay, VlabCase) { replayTarget("vlab_case", fuzz::runVlabCase); }
+
+// fuzz_session_json: a number beyond the double range made nlohmann::json throw
+// out_of_range (not parse_error), which escaped readSession as a non-SpudLab exception.
+TEST(FuzzFindings, SessionNumberOverflowIsInvalidJson) {
+  const std::string p = input("session_json/number-overflow.json");
+  EXPECT_EQ(messageOf([&] { readSession(p); }),
+            p + ": not valid JSON: [json.exception.out_of_range.406] number overflow parsing "
+                "'0.4444444444444444444444444444444444444444444444444444444444444444e44444444444'");
+}
+
+// fuzz_vlab_case: the same escape in readCase.
+TEST(FuzzFindings, VlabCaseNumberOverflowIsInvalidJson) {
+  const std::string p = input("vlab_case/number-overflow.json");
+  EXPECT_EQ(messageOf([&] { vlab::readCase(p); }),
+            p + ": not valid JSON: [json.exception.out_of_range.406] number overflow parsing '" + std::string(400, '5') +
+                "'");
+}
+
+// fuzz_static_tables: 1e308 kN is a finite number in the file but infinite in N; the
+// reader accepted an infinite force.
+TEST(FuzzFindings, SpringForceThatOverflowsInSiIsRefused) {
+  EXPECT_EQ(messageOf([] { cal::readSpringsCsv(input("static_tables/force-1e308.csv")); }),
+            "force-1e308.csv line 3 column 2 (force_kN): '1e308' kN is out of range");
+}
