@@ -48,6 +48,10 @@ struct Dynamic {
   double krStatic = 0.0;
   std::shared_ptr<ident::ReducedSubstructure> base;
   std::vector<Eigen::MatrixXd> floorOf;  // per record: S_rr S_ff / n_eff of the baseline, fit band
+  // The session's substructure on a mesh twice as fine: what the model's own discretisation
+  // changes in the predicted response is model-form uncertainty, not a gap, and joins the
+  // noise floor (as the impact stage does with its frequencies).
+  std::shared_ptr<ident::ReducedSubstructure> fine;
 
   std::shared_ptr<ident::ReducedSubstructure> substructure(const std::vector<Applied>& fx) const {
     bool rebuild = false;
@@ -101,7 +105,20 @@ struct GapSums {
         ++terms;
       }
   }
-  void add(const GapSums& o) { num += o.num, den += o.den, floor += o.floor, terms += o.terms; }
+  void add(const GapSums& o) {
+    num += o.num, den += o.den, floor += o.floor, terms += o.terms;
+    recordZ.push_back(o.z());
+  }
+  // The z of each record added: the stage's z is their median, so that a gap must show in
+  // most held-out records, not in one record that no model of the library explains.
+  std::vector<double> recordZ;
+  double medianZ() const {
+    if (recordZ.empty()) return z();
+    std::vector<double> v = recordZ;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
   double gap() const { return den > 0 ? num / den : 0.0; }
   double noiseFloor() const { return den > 0 ? floor / den : 0.0; }
   double z() const { return floor > 0 ? (num / floor - 1.0) * std::sqrt(0.5 * static_cast<double>(terms)) : 0.0; }
@@ -122,6 +139,7 @@ struct FitResult {
   double chi2 = 0.0;
   long residuals = 0;
   bool ok = false;
+  std::vector<double> x;  // the fitted unknowns on [0, 1]
 };
 
 double toUnit(double v, const ident::Unknown& u) { return (v - u.min) / (u.max - u.min); }
@@ -179,8 +197,10 @@ class DynamicFit {
     }
   }
 
-  FitResult run(std::vector<double> x0) {
-    // Weights from the starting model: 1 / sqrt(S_rr S_ff / n_eff) per channel and line.
+  // Weights 1 / sqrt(S_rr S_ff / n_eff) per channel and line, from the model at x: the
+  // noise floor of each term, so that the cost is a chi-square. Fits from several starts
+  // share one set (their costs compare only then).
+  void setWeightsAt(const std::vector<double>& x0) {
     {
       ident::SubstructureParameters p;
       std::vector<Applied> fx;
@@ -198,6 +218,9 @@ class DynamicFit {
         count_ += 2 * w.size();
       }
     }
+  }
+
+  FitResult run(std::vector<double> x0) {
     struct Cost {
       const DynamicFit* f;
       bool operator()(double const* const* x, double* r) const { return f->residuals(x[0], r); }
@@ -230,6 +253,7 @@ class DynamicFit {
     fr.chi2 = 2.0 * sum.final_cost;
     fr.residuals = count_;
     fr.ok = sum.IsSolutionUsable();
+    fr.x = x0;
     standardErrors(x0, fr);
     return fr;
   }
@@ -280,16 +304,23 @@ std::vector<double> startVector(const Dynamic& d, const Layout& l, const ident::
 }
 
 // Best of the fits from a few starts (support_kr across its bounds; the effects' starts).
+// `effectStarts`: one or more start values for each effect parameter (every combination
+// with every start of the session unknowns is tried).
 FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layout& l, const std::vector<Applied>& fixed,
-                     const std::vector<ident::SubstructureParameters>& starts, const std::vector<double>& effectStarts) {
+                     const std::vector<ident::SubstructureParameters>& starts, const std::vector<std::vector<double>>& effectStarts) {
   FitResult best;
   best.chi2 = std::numeric_limits<double>::infinity();
-  for (const auto& p : starts) {
-    DynamicFit f(d, recs, l, fixed);
-    FitResult r = f.run(startVector(d, l, p, effectStarts));
-    if (r.ok && r.chi2 < best.chi2) best = r;
-  }
+  DynamicFit f(d, recs, l, fixed);
+  const std::vector<double> none;
+  f.setWeightsAt(startVector(d, l, starts.front(), effectStarts.empty() ? none : effectStarts.front()));
+  for (const auto& p : starts)
+    for (size_t e = 0; e < std::max<size_t>(1, effectStarts.size()); ++e) {
+      FitResult r = f.run(startVector(d, l, p, effectStarts.empty() ? none : effectStarts[e]));
+      if (r.ok && r.chi2 < best.chi2) best = r;
+    }
   if (!best.ok) throw NumericalError("diagnosis: no dynamic fit converged");
+  // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
+  // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
   return best;
 }
 
@@ -297,18 +328,27 @@ GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::ve
   std::shared_ptr<ident::ReducedSubstructure> keep;
   const DynamicPrediction pred = d.prediction(fx, p, keep);
   GapSums g;
-  for (int r : recs) g.add(d.records[static_cast<size_t>(r)].spectra(pred, d.lo, d.hi), d.floorOf[static_cast<size_t>(r)]);
+  for (int r : recs) {
+    GapSums one;
+    one.add(d.records[static_cast<size_t>(r)].spectra(pred, d.lo, d.hi), d.floorOf[static_cast<size_t>(r)]);
+    g.add(one);
+  }
   return g;
 }
 
 // The gap map over every record, channel and band, 0 to Nyquist.
 // `floors`: cells whose noise floors to use (the baseline's), null: the model's own.
 std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
-                            double bandWidth, double zSig, const std::vector<MapCell>* floors = nullptr) {
+                            double bandWidth, double zSig, double minExcess, const std::vector<MapCell>* floors = nullptr) {
   std::shared_ptr<ident::ReducedSubstructure> keep;
   const DynamicPrediction pred = d.prediction(fx, p, keep);
-  std::vector<ResidualSpectra> all;
-  for (const auto& r : d.records) all.push_back(r.spectra(pred, 0.0, r.sampleRate() / 2.0));
+  DynamicPrediction finer = pred;
+  finer.model = d.fine.get();
+  std::vector<ResidualSpectra> all, fineAll;
+  for (const auto& r : d.records) {
+    all.push_back(r.spectra(pred, 0.0, r.sampleRate() / 2.0));
+    if (!floors && fx.empty()) fineAll.push_back(r.spectra(finer, 0.0, r.sampleRate() / 2.0));
+  }
   const double nyq = d.records.front().sampleRate() / 2.0;
   const Eigen::Index J = d.records.front().outputs();
   std::vector<MapCell> cells;
@@ -317,16 +357,19 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
       const double hi = std::min(lo + bandWidth, nyq);
       double num = 0, den = 0, fl = 0, rr = 0, yy = 0, ss = 0, coh = 0;
       long m = 0;
-      for (const ResidualSpectra& s : all)
+      for (size_t rec = 0; rec < all.size(); ++rec) {
+        const ResidualSpectra& s = all[rec];
         for (Eigen::Index i = 0; i < s.freqHz.size(); ++i) {
           if (s.freqHz[i] < lo || s.freqHz[i] >= hi) continue;
           num += std::norm(s.Srf(j, i));
           den += std::norm(s.Syf(j, i));
           fl += s.Srr(j, i) * s.Sff[i] / s.nEff;
+          if (!fineAll.empty()) fl += std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i));
           rr += s.Srr(j, i), yy += s.Syy(j, i), ss += s.Sss(j, i);
           coh += std::norm(s.Srf(j, i)) / std::max(s.Srr(j, i) * s.Sff[i], 1e-300);
           ++m;
         }
+      }
       if (m == 0) continue;
       MapCell c;
       c.stage = "dynamic";
@@ -342,7 +385,7 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
         c.noiseFloor = b.noiseFloor;
         fl = b.noiseFloor * den;
       }
-      c.significant = fl > 0 && (num / fl - 1.0) * std::sqrt(0.5 * static_cast<double>(m)) > zSig;
+      c.significant = fl > 0 && (num / fl - 1.0) * std::sqrt(0.5 * static_cast<double>(m)) > zSig && c.gap - c.noiseFloor >= minExcess;
       cells.push_back(c);
     }
   return cells;
@@ -425,6 +468,17 @@ StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) {
     }
   }
   return chiStage("impact", r, det, zSig);
+}
+
+// The shaker records' support fixity against the spring test (never used in their fit):
+// a fixity far from the static value is a gap signal of its own.
+StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig) {
+  if (!d.springKr) return chiStage("fixity", {}, {}, zSig);
+  const double u = std::hypot(d.springKr->second, krSe);
+  return chiStage("fixity", {(krDynamic - d.springKr->first) / u},
+                  {"support " + d.springName + " kr from the shaker records " + fmt(krDynamic) + " +- " + fmt(krSe) +
+                   " N m/rad, spring test " + fmt(d.springKr->first) + " +- " + fmt(d.springKr->second) + " N m/rad"},
+                  zSig);
 }
 
 StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig) {
@@ -535,7 +589,10 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
   if (!top || (strongest && strongest->stage != "dynamic")) {
     if (strongest) loc.stage = strongest->stage;
     const bool dynamicGap = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) { return g.stage == "dynamic" && g.significant; });
-    if (!loc.stage.empty())
+    const bool dynamicData = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) { return g.stage == "dynamic" && g.measurements > 0; });
+    if (!loc.stage.empty() && !dynamicData)
+      loc.region = "the " + loc.stage + " stage disagrees; without shaker records the instrumented substructure cannot be told from the rest of the rig";
+    else if (!loc.stage.empty())
       loc.region = dynamicGap ? "the " + loc.stage + " stage disagrees most; the shaker records' substructure response disagrees too (see the map)"
                               : "outside the instrumented substructure: the " + loc.stage +
                                     " stage disagrees while the shaker records' substructure response is at the noise floor (legs above the "
@@ -598,19 +655,30 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   const std::optional<double> sessionKr = s.rig.legs.at(static_cast<size_t>(ss.leg)).support.kr;
   dyn.krStatic = sd.springKr ? sd.springKr->first : sessionKr.value_or(0.0);
   rep.supportKrStatic = dyn.krStatic;
-  dyn.plan = acq::planSubstructureSensors(s);
-  if (dyn.plan.force < 0)
-    throw InputError("session.json channels", "the diagnosis needs the hull force channel (quantity \"force\") as its instrument");
-  ResidualOptions ro = o.residual;
-  ro.skipSeconds = id.skipSeconds;
-  for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
-    if (!o.records.empty() && std::find(o.records.begin(), o.records.end(), s.dynamicTests[i].label) == o.records.end()) continue;
-    dyn.records.emplace_back(acq::loadSubstructureRecord(s, i, dyn.plan), ro);
+  // A session without shaker records (static and impact tests only) has no dynamic stage.
+  const bool haveDynamic = !s.dynamicTests.empty();
+  if (haveDynamic) {
+    dyn.plan = acq::planSubstructureSensors(s);
+    if (dyn.plan.force < 0)
+      throw InputError("session.json channels", "the diagnosis needs the hull force channel (quantity \"force\") as its instrument");
+    ResidualOptions ro = o.residual;
+    ro.skipSeconds = id.skipSeconds;
+    for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
+      if (!o.records.empty() && std::find(o.records.begin(), o.records.end(), s.dynamicTests[i].label) == o.records.end()) continue;
+      dyn.records.emplace_back(acq::loadSubstructureRecord(s, i, dyn.plan), ro);
+    }
+    if (dyn.records.size() < 2)
+      throw InputError("session.json dynamic_tests", "the diagnosis needs at least 2 shaker records to hold some out (found " +
+                                                         std::to_string(dyn.records.size()) + ")");
+    dyn.base = std::make_shared<ident::ReducedSubstructure>(buildSessionModel(s), ss.leg, ss.interfaceHeight, acq::internalOutputs(s, dyn.plan));
+    Session refined = s;
+    refined.rig.maxElementLength *= 0.5;
+    dyn.fine = std::make_shared<ident::ReducedSubstructure>(buildSessionModel(refined), ss.leg, ss.interfaceHeight, acq::internalOutputs(s, dyn.plan));
+  } else {
+    rep.notes.push_back("the session has no shaker records: the dynamic stage is not diagnosed");
   }
   const int nrec = static_cast<int>(dyn.records.size());
-  if (nrec < 2) throw InputError("session.json dynamic_tests", "the diagnosis needs at least 2 shaker records to hold some out (found " + std::to_string(nrec) + ")");
-  dyn.base = std::make_shared<ident::ReducedSubstructure>(buildSessionModel(s), ss.leg, ss.interfaceHeight, acq::internalOutputs(s, dyn.plan));
-  const int K = std::min(o.folds, nrec);
+  const int K = std::max(1, std::min(o.folds, nrec));
   const auto folds = makeFolds(nrec, K, o.seed);
 
   ident::SubstructureParameters start;
@@ -633,20 +701,27 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   const Layout baseLayout{};
   std::vector<int> allRecs(static_cast<size_t>(nrec));
   std::iota(allRecs.begin(), allRecs.end(), 0);
-  const FitResult baseAll = fitDynamic(dyn, allRecs, baseLayout, {}, starts, {});
+  FitResult baseAll;
+  baseAll.p = start;
+  std::vector<FitResult> baseFold;
+  GapSums baseHeld;
+  StageGap dynStage;
+  dynStage.stage = "dynamic";
+  if (haveDynamic) {
+  baseAll = fitDynamic(dyn, allRecs, baseLayout, {}, starts, {});
   {
     std::shared_ptr<ident::ReducedSubstructure> keep;
     const DynamicPrediction pred = dyn.prediction({}, baseAll.p, keep);
+    DynamicPrediction finer = pred;
+    finer.model = dyn.fine.get();
     for (const auto& r : dyn.records) {
-      const ResidualSpectra sp = r.spectra(pred, dyn.lo, dyn.hi);
+      const ResidualSpectra sp = r.spectra(pred, dyn.lo, dyn.hi), sf = r.spectra(finer, dyn.lo, dyn.hi);
       Eigen::MatrixXd f(sp.Srr.rows(), sp.Srr.cols());
       for (Eigen::Index j = 0; j < f.rows(); ++j)
-        for (Eigen::Index i = 0; i < f.cols(); ++i) f(j, i) = sp.Srr(j, i) * sp.Sff[i] / sp.nEff;
+        for (Eigen::Index i = 0; i < f.cols(); ++i) f(j, i) = sp.Srr(j, i) * sp.Sff[i] / sp.nEff + std::norm(sp.Srf(j, i) - sf.Srf(j, i));
       dyn.floorOf.push_back(f);
     }
   }
-  std::vector<FitResult> baseFold;
-  GapSums baseHeld;
   for (int f = 0; f < K; ++f) {
     const auto train = complement(nrec, folds[static_cast<size_t>(f)]);
     baseFold.push_back(fitDynamic(dyn, train, baseLayout, {}, {baseAll.p}, {}));
@@ -673,20 +748,23 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     rep.krScatterDof = std::max(0, rep.krScatterDof - 1);
   }
 
-  StageGap dynStage;
-  dynStage.stage = "dynamic";
   dynStage.measurements = static_cast<int>(baseHeld.terms);
   dynStage.gap = baseHeld.gap();
   dynStage.noiseFloor = baseHeld.noiseFloor();
-  dynStage.z = baseHeld.z();
-  dynStage.significant = dynStage.z > o.significanceZ;
+  dynStage.z = baseHeld.medianZ();
+  dynStage.significant = dynStage.z > o.significanceZ && dynStage.gap - dynStage.noiseFloor >= o.minDynamicExcess;
   dynStage.details.push_back("held-out records (" + std::to_string(K) + "-fold): relative force-transfer residual " + fmt(dynStage.gap) +
-                             ", noise floor " + fmt(dynStage.noiseFloor));
+                             ", noise floor " + fmt(dynStage.noiseFloor) + "; z is the median over the records");
   rep.dynamicGap = dynStage.gap;
   rep.dynamicFloor = dynStage.noiseFloor;
+  rep.map = gapMap(dyn, {}, baseAll.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess);
+  } else {
+    rep.supportKrBefore = start.supportKr;
+    dynStage.details.push_back("no shaker records");
+  }
   const StageGap baseStatic = staticStage(s.rig, sd, o.significanceZ), baseImpact = impactStage(s.rig, sd, o.significanceZ);
   rep.stages = {baseStatic, baseImpact, dynStage};
-  rep.map = gapMap(dyn, {}, baseAll.p, o.bandWidthHz, o.significanceZ);
+  if (haveDynamic && sd.springKr) rep.stages.push_back(fixityStage(baseAll.p.supportKr, baseAll.krSe, sd, o.significanceZ));
   rep.location = locate(s, rep.map, rep.stages);
   auto baseZ = [&](Stage st) {
     return st == Stage::Static ? baseStatic.z : st == Stage::Impact ? baseImpact.z : dynStage.z;
@@ -710,17 +788,26 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     CandidateResult cr;
     cr.effect = c.effect, cr.channel = c.channel, cr.parameter = c.parameter, cr.unit = c.unit;
     std::vector<Stage> heldStages;
-    if (c.affects(Stage::Dynamic)) {
+    const bool rigEffect = c.channel.empty();
+    if (!haveDynamic && !rigEffect) {
+      cr.validated = false;
+      cr.checkedOn.push_back("none: the session has no shaker records");
+      return cr;
+    }
+    if (c.affects(Stage::Dynamic) && haveDynamic) {
       const Layout l{c.pinsSupportKr, {&c}};
+      // The library's start (no effect) and the middle of its range: a wrong model's cost
+      // has more than one minimum.
+      const std::vector<std::vector<double>> effectStarts{{c.start}, {effectFromX(0.5, c)}};
       GapSums held;
       double train = 0.0;
       for (int f = 0; f < K; ++f) {
         const auto trainRecs = complement(nrec, folds[static_cast<size_t>(f)]);
-        const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, {baseFold[static_cast<size_t>(f)].p}, {c.start});
+        const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, {baseFold[static_cast<size_t>(f)].p}, effectStarts);
         train += fr.chi2 / static_cast<double>(fr.residuals);
         held.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {{&c, fr.effectValues[0]}}, fr.p));
       }
-      const FitResult all = fitDynamic(dyn, allRecs, l, {}, {baseAll.p}, {c.start});
+      const FitResult all = fitDynamic(dyn, allRecs, l, {}, {baseAll.p}, effectStarts);
       cr.value = all.effectValues[0];
       cr.stdError = all.effectSe.empty() ? 0.0 : all.effectSe[0];
       cr.supportKrAfter = all.p.supportKr;
@@ -735,10 +822,17 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       cr.fittedOn.push_back("dynamic");
       cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records)");
       cr.stageZBefore["dynamic"] = dynStage.z;
-      cr.stageZAfter["dynamic"] = held.z();
+      cr.stageZAfter["dynamic"] = held.medianZ();
+      if (sd.springKr) {
+        cr.stageZBefore["fixity"] = fixityStage(baseAll.p.supportKr, baseAll.krSe, sd, o.significanceZ).z;
+        // A candidate that holds support_kr at the spring test's value agrees with it by
+        // construction: its check is whether the shaker records then fit (the dynamic stage).
+        cr.stageZAfter["fixity"] = c.pinsSupportKr ? cr.stageZBefore["fixity"]
+                                                   : fixityStage(all.p.supportKr, all.krSe, sd, o.significanceZ).z;
+      }
       for (Stage st : {Stage::Static, Stage::Impact})
         if (c.affects(st) && hasData(st, sd)) heldStages.push_back(st);
-      cr.mapAfter = gapMap(dyn, {{&c, cr.value}}, all.p, o.bandWidthHz, o.significanceZ, &rep.map);
+      cr.mapAfter = gapMap(dyn, {{&c, cr.value}}, all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &rep.map);
     } else {
       std::vector<Stage> on;
       for (Stage st : {Stage::Static, Stage::Impact})
@@ -788,7 +882,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     totals(cr);
     if (cr.heldoutBefore > o.significanceZ && !cr.stageZAfter.empty()) {
       cr.heldoutShrinkPct = 100.0 * (1.0 - cr.heldoutGap / cr.heldoutBefore);
-      cr.significant = cr.validated && cr.heldoutBefore - cr.heldoutGap > o.significanceZ;
+      cr.significant = cr.validated && cr.heldoutBefore - cr.heldoutGap > o.significanceZ && cr.heldoutShrinkPct >= o.minShrinkPct;
     } else {
       cr.validated = false;
       cr.checkedOn.push_back("(no significant gap, or no held-out data it can change)");
@@ -840,6 +934,36 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   if (!top) {
     v.effect = "unexplained";
     v.sentence = "The " + v.revealingStage + " stage disagrees with the model, but no candidate effect shrinks the gap on held-out data significantly.";
+    // Candidates that fit the data they were given but had nothing held out to check them
+    // on (a static test alone): name them and the test that would.
+    std::vector<const Candidate*> fitting;
+    for (const CandidateResult& c : rep.candidates)
+      if (!c.validated && !c.fittedOn.empty() && c.atBound.empty() && c.trainGap <= 1.0 + o.significanceZ * std::sqrt(2.0))
+        for (const Candidate& lc : lib.candidates)
+          if (lc.name() == c.name()) fitting.push_back(&lc), v.equallyLikely.push_back(c.name());
+    if (!fitting.empty()) {
+      std::string tests;
+      for (Stage st : {Stage::Impact, Stage::Dynamic}) {
+        const bool data = st == Stage::Dynamic ? haveDynamic : hasData(st, sd);
+        if (data) continue;
+        std::vector<std::string> changes, keeps;
+        for (const Candidate* c : fitting) (c->affects(st) ? changes : keeps).push_back(c->name());
+        if (changes.empty()) continue;
+        tests += std::string(tests.empty() ? "" : "; ") + (st == Stage::Impact ? "an impact test (natural frequencies)" : "shaker records below the interface");
+        if (!keeps.empty()) {
+          tests += ", which ";
+          for (size_t i = 0; i < changes.size(); ++i) tests += (i ? ", " : "") + changes[i];
+          tests += " would change and ";
+          for (size_t i = 0; i < keeps.size(); ++i) tests += (i ? ", " : "") + keeps[i];
+          tests += " would not";
+        }
+      }
+      if (!tests.empty()) v.discriminatingMeasurement = tests;
+      std::string names;
+      for (size_t i = 0; i < v.equallyLikely.size(); ++i) names += (i ? ", " : "") + v.equallyLikely[i];
+      v.sentence += " " + names + " each reproduce it, with no held-out data to check them" +
+                    (tests.empty() ? "." : "; the measurement that would: " + tests + ".");
+    }
     return rep;
   }
   v.effect = top->name();

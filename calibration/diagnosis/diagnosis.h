@@ -11,7 +11,8 @@
 //    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
 //    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum
 //    S_rr S_ff / n_eff / sum |S_yf|^2 (what noise alone leaves), z = (gap / floor - 1)
-//    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent).
+//    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent), the
+//    median over the held-out records; a gap also needs gap - floor >= minDynamicExcess.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
 // is 100 (1 - z_after / z_before) over the stages where the baseline gap is significant.
 #include <map>
@@ -33,6 +34,12 @@ struct DiagnosisOptions {
   int jobs = 1;                // candidates evaluated in parallel (capped at the cores)
   double bandWidthHz = 25.0;   // gap-map bands, from 0 to Nyquist
   double significanceZ = 3.0;  // a gap or a shrink below this many noise sigmas is noise
+  // Practical significance, beside the statistical one: a shaker-stage gap is a gap only
+  // when the excess over the floor exceeds this fraction of the force-to-response transfer
+  // energy (a residual of 0.1% is real at high signal-to-noise but no model error worth a
+  // new effect), and a candidate explains the gap only when it shrinks it by this much.
+  double minDynamicExcess = 0.01;
+  double minShrinkPct = 20.0;
   ResidualOptions residual;
   std::vector<std::string> records;  // labels to use (empty: all)
 };

@@ -38,8 +38,9 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
     ordered_json j;
     j["effect"] = c.effect;
     if (!c.channel.empty()) j["channel"] = c.channel;
-    j["parameters"] = {{c.parameter, c.value}};
-    j["std_errors"] = {{c.parameter, c.stdError}};
+    const bool fitted = !c.fittedOn.empty();
+    j["parameters"] = {{c.parameter, fitted ? ordered_json(c.value) : ordered_json(nullptr)}};
+    j["std_errors"] = {{c.parameter, fitted ? ordered_json(c.stdError) : ordered_json(nullptr)}};
     j["unit"] = c.unit;
     j["fitted_on"] = c.fittedOn;
     j["checked_on"] = c.checkedOn;

@@ -30,6 +30,9 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& err) {
   o.jobs = static_cast<int>(args.integer("jobs", 1));
   const diag::DiagnosisReport r = diag::diagnose(s, o);
   auto doc = diag::diagnosisJson(r);
+  doc["options"] = {{"effects", o.effects}, {"folds", o.folds}, {"seed", o.seed}, {"band_width_hz", o.bandWidthHz},
+                    {"significance_z", o.significanceZ}, {"min_dynamic_excess", o.minDynamicExcess},
+                    {"min_shrink_pct", o.minShrinkPct}};
   doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.flag("json")) {
     out << doc.dump(2) << "\n";
@@ -37,14 +40,24 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& err) {
   }
   out << "Stages:\n";
   for (const auto& g : r.stages) {
+    if (g.measurements == 0) {
+      out << "  " << g.stage << ": no data\n";
+      continue;
+    }
     out << "  " << g.stage << ": " << (g.significant ? "GAP" : "at the noise floor") << " (z = " << g.z << ")\n";
     for (const auto& d : g.details) out << "    " << d << "\n";
   }
   if (!r.location.region.empty()) out << "Gap located: " << r.location.region << "\n";
   out << "Candidates (best first):\n";
-  for (const auto& c : r.candidates)
-    out << "  " << c.name() << ": " << c.parameter << " = " << c.value << " " << c.unit << ", held-out shrink "
-        << c.heldoutShrinkPct << "%" << (c.significant ? " (significant)" : "") << "\n";
+  for (const auto& c : r.candidates) {
+    out << "  " << c.name() << ": ";
+    if (c.fittedOn.empty()) {
+      out << "not fitted (" << (c.checkedOn.empty() ? "no data" : c.checkedOn.front()) << ")\n";
+      continue;
+    }
+    out << c.parameter << " = " << c.value << " " << c.unit << ", held-out shrink " << c.heldoutShrinkPct << "%"
+        << (c.significant ? " (significant)" : "") << (c.atBound.empty() ? "" : " (at a search bound)") << "\n";
+  }
   for (const auto& n : r.notTested) out << "  " << n.effect << ": not tested: " << n.reason << "\n";
   out << "Verdict: " << r.verdict.sentence << "\n";
   return 0;
