@@ -38,6 +38,7 @@ BackgroundJob::~BackgroundJob() {
     cancel_->store(true);
     thread_->quit();
     thread_->wait();
+    delete thread_;  // was leaked when a job outlived its owner (LeakSanitizer, gui_window_test)
   }
 }
 

@@ -24,6 +24,12 @@
 
 namespace spud::gui {
 
+// The document is a child object, so Qt deletes it in ~QWidget, after this destructor has
+// run; its undo stack emits cleanChanged -> modifiedChanged while it dies, and the
+// connected lambdas would call members of a MainWindow that is no longer one (UBSan's
+// vptr check in the sanitizer build). Cut the document's connections to this window first.
+MainWindow::~MainWindow() { doc_->disconnect(this); }
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   doc_ = new SessionDocument(this);
   doc_->newFromTemplate("lab-1to210");

@@ -23,6 +23,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   // Opens a session folder or session.json; on failure shows the message (a dialog when
   // interactive, else only the status bar) and returns false.
