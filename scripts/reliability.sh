@@ -13,8 +13,7 @@ jobs="${JOBS:-$(nproc)}"
 fuzz_seconds="${FUZZ_SECONDS:-60}"
 scripts/install-deps.sh
 
-# Third-party leak reports that are not SpudLab's (tests/sanitizer/lsan.supp says which).
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
+# No suppressions: every report is SpudLab's to fix.
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 if [ "$what" = all ] || [ "$what" = sanitize ]; then
