@@ -405,7 +405,11 @@ struct StageData {
   Eigen::VectorXd frequencyModelError;
 };
 
-StageGap chiStage(const std::string& name, const std::vector<double>& r, std::vector<std::string> details, double zSig) {
+// `practical`: the largest relative model-measurement difference is above the stage's
+// stated resolution (a statistically significant 0.01% frequency bias of the peak picking
+// is no model error).
+StageGap chiStage(const std::string& name, const std::vector<double>& r, std::vector<std::string> details, double zSig,
+                  bool practical = true) {
   StageGap g;
   g.stage = name;
   g.measurements = static_cast<int>(r.size());
@@ -417,7 +421,7 @@ StageGap chiStage(const std::string& name, const std::vector<double>& r, std::ve
   const double n = static_cast<double>(r.size());
   g.gap = chi2 / n;
   g.z = (chi2 - n) / std::sqrt(2.0 * n);
-  g.significant = cal::chiSquareSurvival(chi2, n) < 1e-3 && g.z > zSig;
+  g.significant = cal::chiSquareSurvival(chi2, n) < 1e-3 && g.z > zSig && practical;
   return g;
 }
 
@@ -428,11 +432,16 @@ std::string fmt(double v) {
   return o.str();
 }
 
+constexpr double kStaticResolution = 0.005;     // relative: stiffness differences below 0.5% are no gap
+constexpr double kFrequencyResolution = 0.001;  // relative: frequency differences below 0.1% are no gap
+
 StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig) {
   std::vector<double> r;
   std::vector<std::string> det;
+  double rel = 0.0;
   if (d.sway) {
     const double k = cal::blockedSwayStiffness(rig);
+    rel = std::max(rel, std::abs(k - d.sway->stiffness) / d.sway->stiffness);
     r.push_back((k - d.sway->stiffness) / d.sway->stdError);
     det.push_back("sway stiffness (supports blocked): model " + fmt(k) + " N/m, measured " + fmt(d.sway->stiffness) + " +- " +
                   fmt(d.sway->stdError) + " N/m");
@@ -442,17 +451,19 @@ StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig) {
     for (const LegSpec& l : rig.legs)
       if (l.support.name == d.springName && l.support.kr) kr = *l.support.kr;
     if (kr > 0) {
+      rel = std::max(rel, std::abs(kr - d.springKr->first) / d.springKr->first);
       r.push_back((kr - d.springKr->first) / d.springKr->second);
       det.push_back("support " + d.springName + " kr: model " + fmt(kr) + " N m/rad, spring test " + fmt(d.springKr->first) +
                     " +- " + fmt(d.springKr->second) + " N m/rad");
     }
   }
-  return chiStage("static", r, det, zSig);
+  return chiStage("static", r, det, zSig, rel >= kStaticResolution);
 }
 
 StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) {
   std::vector<double> r;
   std::vector<std::string> det;
+  double rel = 0.0;
   if (!d.frequencies.empty()) {
     const Eigen::VectorXd f = cal::naturalFrequenciesHz(rig);
     for (const auto& m : d.frequencies) {
@@ -463,11 +474,12 @@ StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) {
       const double um = best < d.frequencyModelError.size() ? d.frequencyModelError[best] * f[best] : 0.0;
       const double u = std::hypot(m.stdError, um);
       r.push_back((f[best] - m.frequency) / u);
+      rel = std::max(rel, std::abs(f[best] - m.frequency) / m.frequency);
       det.push_back("mode " + std::to_string(best + 1) + ": model " + fmt(f[best]) + " Hz, measured " + fmt(m.frequency) +
                     " +- " + fmt(m.stdError) + " Hz (model discretisation +- " + fmt(um) + " Hz)");
     }
   }
-  return chiStage("impact", r, det, zSig);
+  return chiStage("impact", r, det, zSig, rel >= kFrequencyResolution);
 }
 
 // The shaker records' support fixity against the spring test (never used in their fit):

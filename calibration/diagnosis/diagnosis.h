@@ -6,7 +6,8 @@
 //
 // Gap measures, each with its own noise floor so that "no gap" can be said:
 //  - static and impact stages: normalised residuals (model - measured) / u, with u the
-//    measurement's standard uncertainty; z = (chi2 - n) / sqrt(2 n).
+//    measurement's standard uncertainty; z = (chi2 - n) / sqrt(2 n); a gap also needs a
+//    relative difference above the stage's resolution (0.5% stiffness, 0.1% frequency).
 //  - dynamic stage (shaker records): the residual of the substructure prediction
 //    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
 //    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum

@@ -1,4 +1,7 @@
-# Qt Test: the main window driven offscreen.
+# Qt Test: the main window driven offscreen (only with the desktop application built).
+if(NOT SPUDLAB_BUILD_GUI)
+  return()
+endif()
 find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
 add_executable(gui_window_test main_window_test.cpp)
 set_target_properties(gui_window_test PROPERTIES AUTOMOC ON)
