@@ -3,6 +3,7 @@
 //    sample index that need not start at 0 (DS4024), so t = t0 + X * dt.
 //  * DS1000Z without X: `CH1,CH2,Start,Increment,` / `Volt,Volt,t0,dt`; t = t0 + row * dt.
 //  * DS1000E/B: `X,CH1,..` or `,CH1,..` / `Second,Volt,..`; an explicit time column.
+#include <algorithm>
 #include <cmath>
 
 #include "acquisition/scope/csv_fields.h"
@@ -26,8 +27,11 @@ Layout parseRigolHeader(const Prefix& p) {
   const bool hasStartInc = startCol > 0 && incCol > 0;
   if (hasStartInc) {
     double t0 = 0, dt = 0;
-    if (u.size() <= incCol || !tryNumber(u[startCol], t0) || !tryNumber(u[incCol], dt))
-      throw InputError(where(p, 2) + " column " + std::to_string(incCol + 1),
+    // Either title may come first: both cells must exist under their titles (fuzz_scope_csv
+    // found "Increment" before "Start" reading past the end of the units row).
+    const std::size_t lastCol = std::max(startCol, incCol);
+    if (u.size() <= lastCol || !tryNumber(u[startCol], t0) || !tryNumber(u[incCol], dt))
+      throw InputError(where(p, 2) + " column " + std::to_string((u.size() <= lastCol ? lastCol : incCol) + 1),
                        "the Start/Increment values under the title row are missing or not numbers");
     if (!(dt > 0.0) || !std::isfinite(dt))
       throw InputError(where(p, 2) + " column " + std::to_string(incCol + 1),

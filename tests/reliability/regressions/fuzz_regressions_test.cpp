@@ -11,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "acquisition/scope/scope_import.h"
 #include "calibration/static/springs_csv.h"
 #include "core/session/session.h"
 #include "core/util/error.h"
@@ -91,4 +92,17 @@ TEST(FuzzFindings, VlabCaseNumberOverflowIsInvalidJson) {
 TEST(FuzzFindings, SpringForceThatOverflowsInSiIsRefused) {
   EXPECT_EQ(messageOf([] { cal::readSpringsCsv(input("static_tables/force-1e308.csv")); }),
             "force-1e308.csv line 3 column 2 (force_kN): '1e308' kN is out of range");
+}
+
+// fuzz_scope_csv (second 10-minute run, ASan heap-use-after-free): a Rigol title row with
+// "Increment" before "Start" and a units row that ends between them; only the Increment
+// column was checked against the units row, so the Start cell was read past its end.
+// rigol-increment-before-start.csv is the fuzzer's input, the other one its essence.
+TEST(FuzzFindings, RigolStartCellBeyondTheUnitsRowIsRefused) {
+  const std::string p = input("scope_csv/rigol-start-title-beyond-units-row.csv");
+  acq::ImportOptions rigol;
+  rigol.format = acq::ScopeFormat::Rigol;
+  EXPECT_EQ(messageOf([&] { acq::importScopeCsv(p, rigol); }),
+            "rigol-start-title-beyond-units-row.csv line 2 column 4: the Start/Increment values under the title row "
+            "are missing or not numbers");
 }
