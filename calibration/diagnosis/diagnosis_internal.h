@@ -1,0 +1,178 @@
+#pragma once
+// Internals of the diagnosis shared by its files: the dynamic (shaker) stage's model,
+// fits and gap sums (dynamic_stage.cpp) and the static, impact and fixity stages
+// (static_stages.cpp). Not an API: diagnosis.h is.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "acquisition/substructure/substructure_records.h"
+#include "calibration/diagnosis/diagnosis.h"
+#include "core/identification/identify.h"
+#include "core/session/session_model.h"
+
+namespace spud::diag::detail {
+
+
+// A model hypothesis: the session's model plus some effects at given values.
+struct Applied {
+  const Candidate* effect;
+  double value;
+};
+
+// ---------------------------------------------------------------------------------------
+// Dynamic stage.
+
+struct Dynamic {
+  const Session* session = nullptr;
+  acq::SubstructureSensors plan;
+  std::vector<InstrumentResidual> records;
+  double lo = 200.0, hi = 500.0;
+  ident::Unknown kr, alpha, beta;
+  // One mode lies in the band, so alpha and beta are nearly collinear there (only
+  // alpha + beta w^2 is seen): the diagnosis fits one damping scale g with
+  // (alpha, beta) = g (alphaRef, betaRef), g in [0, gMax] (the session's bounds).
+  double alphaRef = 0.0, betaRef = 0.0, gMax = 1.0;
+  double krStatic = 0.0;
+  std::shared_ptr<ident::ReducedSubstructure> base;
+  std::vector<Eigen::MatrixXd> floorOf;  // per record: S_rr S_ff / n_eff of the baseline, fit band
+  // The session's substructure on a mesh twice as fine: what the model's own discretisation
+  // changes in the predicted response is model-form uncertainty, not a gap, and joins the
+  // noise floor (as the impact stage does with its frequencies).
+  std::shared_ptr<ident::ReducedSubstructure> fine;
+
+  std::shared_ptr<ident::ReducedSubstructure> substructure(const std::vector<Applied>& fx) const {
+    bool rebuild = false;
+    for (const Applied& a : fx) rebuild |= a.effect->changesSubstructure;
+    if (!rebuild) return base;
+    Session s = *session;
+    for (const Applied& a : fx) {
+      s.rig = applyToRig(s.rig, *a.effect, a.value, *session);
+      s.channels = applyToChannels(s.channels, *a.effect, a.value);
+    }
+    const SubstructureSpec& ss = s.identification->substructure;
+    return std::make_shared<ident::ReducedSubstructure>(buildSessionModel(s), ss.leg, ss.interfaceHeight,
+                                                        acq::internalOutputs(s, plan));
+  }
+
+  DynamicPrediction prediction(const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
+                               std::shared_ptr<ident::ReducedSubstructure>& keep) const {
+    keep = substructure(fx);
+    DynamicPrediction d;
+    d.model = keep.get();
+    d.parameters = p;
+    bool channelEffects = false;
+    for (const Applied& a : fx) channelEffects |= !a.effect->channel.empty() && !a.effect->changesSubstructure;
+    if (channelEffects) {
+      const Session* s = session;
+      const acq::SubstructureSensors* pl = &plan;
+      d.gain = [fx, s, pl](int row, double w) {
+        const int ch = row < 3 ? pl->interfaceChannel[row] : pl->internal[static_cast<size_t>(row - 3)];
+        std::complex<double> g = 1.0;
+        for (const Applied& a : fx) g *= channelGain(*a.effect, a.value, s->channels[static_cast<size_t>(ch)], w);
+        return g;
+      };
+    }
+    return d;
+  }
+};
+
+// Sums of the dynamic gap over records (ratios of sums, so long records weigh more).
+struct GapSums {
+  double num = 0.0, den = 0.0, floor = 0.0;
+  long terms = 0;
+  // `floorOf`: the noise floor of each term. It is a property of the data, so every model
+  // is measured against the same one (the baseline's); a model's own S_rr would give a
+  // worse model a higher floor and flatter its gap.
+  void add(const ResidualSpectra& r, const Eigen::MatrixXd& floorOf) {
+    for (Eigen::Index j = 0; j < r.Srf.rows(); ++j)
+      for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
+        num += std::norm(r.Srf(j, i));
+        den += std::norm(r.Syf(j, i));
+        floor += floorOf(j, i);
+        ++terms;
+      }
+  }
+  void add(const GapSums& o) {
+    num += o.num, den += o.den, floor += o.floor, terms += o.terms;
+    recordZ.push_back(o.z());
+  }
+  // The z of each record added: the stage's z is their median, so that a gap must show in
+  // most held-out records, not in one record that no model of the library explains.
+  std::vector<double> recordZ;
+  double medianZ() const {
+    if (recordZ.empty()) return z();
+    std::vector<double> v = recordZ;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  double gap() const { return den > 0 ? num / den : 0.0; }
+  double noiseFloor() const { return den > 0 ? floor / den : 0.0; }
+  double z() const { return floor > 0 ? (num / floor - 1.0) * std::sqrt(0.5 * static_cast<double>(terms)) : 0.0; }
+};
+
+// The fitted unknowns of one dynamic fit: session unknowns (scaled to [0, 1] between
+// their bounds) and the effects' parameters (log or linear between theirs).
+struct Layout {
+  bool pinKr = false;
+  std::vector<const Candidate*> effects;
+  int size() const { return (pinKr ? 1 : 2) + static_cast<int>(effects.size()); }
+};
+
+struct FitResult {
+  ident::SubstructureParameters p;
+  std::vector<double> effectValues, effectSe;
+  double krSe = 0.0;
+  double chi2 = 0.0;
+  long residuals = 0;
+  bool ok = false;
+  std::vector<double> x;  // the fitted unknowns on [0, 1]
+};
+
+inline double toUnit(double v, const ident::Unknown& u) { return (v - u.min) / (u.max - u.min); }
+inline double fromUnit(double x, const ident::Unknown& u) { return u.min + x * (u.max - u.min); }
+// Effects are fitted on [0, 1] between their bounds (on a log scale for positive physical
+// quantities), so that every unknown has the same numerical-differentiation step.
+inline double effectToX(double v, const Candidate& c) {
+  return c.logScale ? std::log(v / c.min) / std::log(c.max / c.min) : (v - c.min) / (c.max - c.min);
+}
+inline double effectFromX(double x, const Candidate& c) {
+  return c.logScale ? c.min * std::exp(x * std::log(c.max / c.min)) : c.min + x * (c.max - c.min);
+}
+
+
+// Fits of the session's unknowns and the effects to the records `recs` from every
+// combination of `starts` and `effectStarts` (one weight set; the best chi-square wins).
+FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layout& l, const std::vector<Applied>& fixed,
+                     const std::vector<ident::SubstructureParameters>& starts, const std::vector<std::vector<double>>& effectStarts);
+// The fit-band gap of records `recs` against the baseline's floors.
+GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::vector<Applied>& fx, const ident::SubstructureParameters& p);
+// The gap map over every record, channel and band, 0 to Nyquist; `floors`: cells whose
+// noise floors to use (the baseline's), null: the model's own plus its discretisation.
+std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
+                            double bandWidth, double zSig, double minExcess, const std::vector<MapCell>* floors = nullptr);
+
+struct StageData {
+  std::optional<cal::SwayMeasurement> sway;
+  std::vector<cal::FrequencyMeasurement> frequencies;
+  std::optional<std::pair<double, double>> springKr;  // instrumented support: value, SE
+  std::string springName;
+  // Relative discretisation uncertainty of each model frequency: the change when the
+  // session's mesh is halved. Added in quadrature to the impact uncertainty, so that a
+  // model right to its mesh is at the noise floor (the impact peaks are known to 1e-4).
+  Eigen::VectorXd frequencyModelError;
+};
+
+StageData stageData(const Session& s, std::vector<std::string>& notes);
+bool hasData(Stage st, const StageData& d);
+StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig);
+StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig);
+StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig);
+StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig);
+RigSpec rigWith(const Session& s, const std::vector<Applied>& fx);
+double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d, double zSig);
+std::string fmt(double v);
+
+}  // namespace spud::diag::detail

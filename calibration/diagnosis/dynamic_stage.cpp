@@ -1,0 +1,252 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ceres/ceres.h>
+
+#include "calibration/diagnosis/diagnosis_internal.h"
+#include "core/session/session_model.h"
+#include "core/util/error.h"
+
+namespace spud::diag::detail {
+
+class DynamicFit {
+ public:
+  DynamicFit(const Dynamic& d, std::vector<int> recs, Layout layout, const std::vector<Applied>& fixed)
+      : d_(d), recs_(std::move(recs)), layout_(std::move(layout)), fixed_(fixed) {}
+
+  void unpack(const double* x, ident::SubstructureParameters& p, std::vector<Applied>& fx) const {
+    // Clamped: numerical differentiation steps just across a bound (alpha = 0).
+    int k = 0;
+    auto unit = [&](const ident::Unknown& u) { return fromUnit(std::clamp(x[k++], 0.0, 1.0), u); };
+    p.supportKr = layout_.pinKr ? d_.krStatic : unit(d_.kr);
+    const double g = std::clamp(x[k++], 0.0, 1.0) * d_.gMax;
+    p.alpha = g * d_.alphaRef;
+    p.beta = g * d_.betaRef;
+    fx = fixed_;
+    for (const Candidate* c : layout_.effects) {
+      const double xe = std::clamp(x[k++], 0.0, 1.0);
+      fx.push_back({c, effectFromX(xe, *c)});
+    }
+  }
+
+  // Whitened IV residuals: S_rf over the fit band, weighted by the noise floor at the start.
+  bool residuals(const double* x, double* out) const {
+    ident::SubstructureParameters p;
+    std::vector<Applied> fx;
+    unpack(x, p, fx);
+    try {
+      std::shared_ptr<ident::ReducedSubstructure> keep;
+      const DynamicPrediction pred = d_.prediction(fx, p, keep);
+      long n = 0;
+      for (size_t r = 0; r < recs_.size(); ++r) {
+        const ResidualSpectra s = d_.records[static_cast<size_t>(recs_[r])].spectra(pred, d_.lo, d_.hi);
+        const Eigen::MatrixXd& w = weights_[r];
+        for (Eigen::Index j = 0; j < s.Srf.rows(); ++j)
+          for (Eigen::Index i = 0; i < s.Srf.cols(); ++i) {
+            out[n++] = s.Srf(j, i).real() * w(j, i);
+            out[n++] = s.Srf(j, i).imag() * w(j, i);
+          }
+      }
+      return true;
+    } catch (const std::exception&) {
+      return false;  // non-physical step: Ceres retries a shorter one
+    }
+  }
+
+  // Weights 1 / sqrt(S_rr S_ff / n_eff) per channel and line, from the model at x: the
+  // noise floor of each term, so that the cost is a chi-square. Fits from several starts
+  // share one set (their costs compare only then).
+  void setWeightsAt(const std::vector<double>& x0) {
+    {
+      ident::SubstructureParameters p;
+      std::vector<Applied> fx;
+      unpack(x0.data(), p, fx);
+      std::shared_ptr<ident::ReducedSubstructure> keep;
+      const DynamicPrediction pred = d_.prediction(fx, p, keep);
+      weights_.clear();
+      count_ = 0;
+      for (int r : recs_) {
+        const ResidualSpectra s = d_.records[static_cast<size_t>(r)].spectra(pred, d_.lo, d_.hi);
+        Eigen::MatrixXd w(s.Srf.rows(), s.Srf.cols());
+        for (Eigen::Index j = 0; j < w.rows(); ++j)
+          for (Eigen::Index i = 0; i < w.cols(); ++i) w(j, i) = std::sqrt(s.nEff / std::max(s.Srr(j, i) * s.Sff[i], 1e-300));
+        weights_.push_back(w);
+        count_ += 2 * w.size();
+      }
+    }
+  }
+
+  FitResult run(std::vector<double> x0) {
+    struct Cost {
+      const DynamicFit* f;
+      bool operator()(double const* const* x, double* r) const { return f->residuals(x[0], r); }
+    };
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<Cost>(new Cost{this});
+    cost->AddParameterBlock(layout_.size());
+    cost->SetNumResiduals(static_cast<int>(count_));
+    ceres::Problem problem;
+    problem.AddResidualBlock(cost, nullptr, x0.data());
+    int k = 0;
+    auto bound = [&](double lo, double hi) {
+      problem.SetParameterLowerBound(x0.data(), k, lo);
+      problem.SetParameterUpperBound(x0.data(), k, hi);
+      ++k;
+    };
+    if (!layout_.pinKr) bound(0.0, 1.0);
+    bound(0.0, 1.0);
+    for (size_t e = 0; e < layout_.effects.size(); ++e) bound(0.0, 1.0);
+    ceres::Solver::Options opt;
+    opt.max_num_iterations = 30;
+    opt.function_tolerance = 1e-6;
+    opt.parameter_tolerance = 1e-6;
+    opt.logging_type = ceres::SILENT;
+    ceres::Solver::Summary sum;
+    ceres::Solve(opt, &problem, &sum);
+    FitResult fr;
+    std::vector<Applied> fx;
+    unpack(x0.data(), fr.p, fx);
+    for (size_t e = 0; e < layout_.effects.size(); ++e) fr.effectValues.push_back(fx[fixed_.size() + e].value);
+    fr.chi2 = 2.0 * sum.final_cost;
+    fr.residuals = count_;
+    fr.ok = sum.IsSolutionUsable();
+    fr.x = x0;
+    standardErrors(x0, fr);
+    return fr;
+  }
+
+ private:
+  // Delta method on the numerical Jacobian, scaled by the reduced chi-square.
+  void standardErrors(const std::vector<double>& x, FitResult& fr) const {
+    const int np = layout_.size();
+    Eigen::MatrixXd J(count_, np);
+    Eigen::VectorXd r0(count_), r1(count_), r2(count_);
+    if (!residuals(x.data(), r0.data())) return;
+    for (int i = 0; i < np; ++i) {
+      std::vector<double> a = x, b = x;
+      const double h = 1e-4 * std::max(1.0, std::abs(x[static_cast<size_t>(i)]));
+      a[static_cast<size_t>(i)] += h;
+      b[static_cast<size_t>(i)] -= h;
+      if (!residuals(a.data(), r1.data()) || !residuals(b.data(), r2.data())) return;
+      J.col(i) = (r1 - r2) / (2 * h);
+    }
+    const double s2 = r0.squaredNorm() / std::max<double>(1.0, static_cast<double>(count_ - np));
+    const Eigen::MatrixXd cov = s2 * (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse();
+    int k = 0;
+    if (!layout_.pinKr) fr.krSe = std::sqrt(std::max(0.0, cov(k, k))) * (d_.kr.max - d_.kr.min), ++k;
+    k += 1;
+    for (size_t e = 0; e < layout_.effects.size(); ++e, ++k) {
+      const double sx = std::sqrt(std::max(0.0, cov(k, k)));
+      const Candidate& c = *layout_.effects[e];
+      fr.effectSe.push_back(c.logScale ? fr.effectValues[e] * sx * std::log(c.max / c.min) : sx * (c.max - c.min));
+    }
+  }
+
+  const Dynamic& d_;
+  std::vector<int> recs_;
+  Layout layout_;
+  std::vector<Applied> fixed_;
+  std::vector<Eigen::MatrixXd> weights_;
+  long count_ = 0;
+};
+
+std::vector<double> startVector(const Dynamic& d, const Layout& l, const ident::SubstructureParameters& p,
+                                const std::vector<double>& effectStarts) {
+  std::vector<double> x;
+  if (!l.pinKr) x.push_back(std::clamp(toUnit(p.supportKr, d.kr), 0.0, 1.0));
+  const double g = d.alphaRef > 0 ? p.alpha / d.alphaRef : p.beta / d.betaRef;
+  x.push_back(std::clamp(g / d.gMax, 0.0, 1.0));
+  for (size_t e = 0; e < l.effects.size(); ++e) x.push_back(effectToX(effectStarts[e], *l.effects[e]));
+  return x;
+}
+
+// Best of the fits from a few starts (support_kr across its bounds; the effects' starts).
+// `effectStarts`: one or more start values for each effect parameter (every combination
+// with every start of the session unknowns is tried).
+FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layout& l, const std::vector<Applied>& fixed,
+                     const std::vector<ident::SubstructureParameters>& starts, const std::vector<std::vector<double>>& effectStarts) {
+  FitResult best;
+  best.chi2 = std::numeric_limits<double>::infinity();
+  DynamicFit f(d, recs, l, fixed);
+  const std::vector<double> none;
+  f.setWeightsAt(startVector(d, l, starts.front(), effectStarts.empty() ? none : effectStarts.front()));
+  for (const auto& p : starts)
+    for (size_t e = 0; e < std::max<size_t>(1, effectStarts.size()); ++e) {
+      FitResult r = f.run(startVector(d, l, p, effectStarts.empty() ? none : effectStarts[e]));
+      if (r.ok && r.chi2 < best.chi2) best = r;
+    }
+  if (!best.ok) throw NumericalError("diagnosis: no dynamic fit converged");
+  // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
+  // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
+  return best;
+}
+
+GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::vector<Applied>& fx, const ident::SubstructureParameters& p) {
+  std::shared_ptr<ident::ReducedSubstructure> keep;
+  const DynamicPrediction pred = d.prediction(fx, p, keep);
+  GapSums g;
+  for (int r : recs) {
+    GapSums one;
+    one.add(d.records[static_cast<size_t>(r)].spectra(pred, d.lo, d.hi), d.floorOf[static_cast<size_t>(r)]);
+    g.add(one);
+  }
+  return g;
+}
+
+// The gap map over every record, channel and band, 0 to Nyquist.
+// `floors`: cells whose noise floors to use (the baseline's), null: the model's own.
+std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
+                            double bandWidth, double zSig, double minExcess, const std::vector<MapCell>* floors) {
+  std::shared_ptr<ident::ReducedSubstructure> keep;
+  const DynamicPrediction pred = d.prediction(fx, p, keep);
+  DynamicPrediction finer = pred;
+  finer.model = d.fine.get();
+  std::vector<ResidualSpectra> all, fineAll;
+  for (const auto& r : d.records) {
+    all.push_back(r.spectra(pred, 0.0, r.sampleRate() / 2.0));
+    if (!floors && fx.empty()) fineAll.push_back(r.spectra(finer, 0.0, r.sampleRate() / 2.0));
+  }
+  const double nyq = d.records.front().sampleRate() / 2.0;
+  const Eigen::Index J = d.records.front().outputs();
+  std::vector<MapCell> cells;
+  for (Eigen::Index j = 0; j < J; ++j)
+    for (double lo = 0.0; lo < nyq - 1e-9; lo += bandWidth) {
+      const double hi = std::min(lo + bandWidth, nyq);
+      double num = 0, den = 0, fl = 0, rr = 0, yy = 0, ss = 0, coh = 0;
+      long m = 0;
+      for (size_t rec = 0; rec < all.size(); ++rec) {
+        const ResidualSpectra& s = all[rec];
+        for (Eigen::Index i = 0; i < s.freqHz.size(); ++i) {
+          if (s.freqHz[i] < lo || s.freqHz[i] >= hi) continue;
+          num += std::norm(s.Srf(j, i));
+          den += std::norm(s.Syf(j, i));
+          fl += s.Srr(j, i) * s.Sff[i] / s.nEff;
+          if (!fineAll.empty()) fl += std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i));
+          rr += s.Srr(j, i), yy += s.Syy(j, i), ss += s.Sss(j, i);
+          coh += std::norm(s.Srf(j, i)) / std::max(s.Srr(j, i) * s.Sff[i], 1e-300);
+          ++m;
+        }
+      }
+      if (m == 0) continue;
+      MapCell c;
+      c.stage = "dynamic";
+      c.channel = d.session->channels[static_cast<size_t>(d.plan.internal[static_cast<size_t>(j)])].channel;
+      c.loHz = lo, c.hiHz = hi;
+      c.gap = den > 0 ? num / den : 0.0;
+      c.noiseFloor = den > 0 ? fl / den : 0.0;
+      c.residualEnergy = yy > 0 ? rr / yy : 0.0;
+      c.psdLogRatio = ss > 0 && yy > 0 ? std::log10(yy / ss) : 0.0;
+      c.coherence = coh / static_cast<double>(m);
+      if (floors && cells.size() < floors->size()) {
+        const MapCell& b = (*floors)[cells.size()];
+        c.noiseFloor = b.noiseFloor;
+        fl = b.noiseFloor * den;
+      }
+      c.significant = fl > 0 && (num / fl - 1.0) * std::sqrt(0.5 * static_cast<double>(m)) > zSig && c.gap - c.noiseFloor >= minExcess;
+      cells.push_back(c);
+    }
+  return cells;
+}
+
+
+}  // namespace spud::diag::detail
