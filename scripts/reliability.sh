@@ -44,10 +44,10 @@ if [ "$what" = all ] || [ "$what" = fuzz ]; then
   for t in scope_csv session_json static_tables wav vlab_case; do
     run="build-fuzz/fuzz-runs/$t"
     rm -rf "$run"
-    mkdir -p "$run/corpus" "$run/artifacts"
+    mkdir -p "$run/corpus" "$run/artifacts" "$run/scratch"
     seeds=("tests/fuzz/corpus/$t" "tests/data/bad")
     if [ "$t" = scope_csv ] && [ -d "$shared/realdata/scope-csv" ]; then seeds+=("$shared/realdata/scope-csv"); fi
-    if "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" -timeout=25 -max_len=16384 \
+    if SPUDLAB_FUZZ_SCRATCH="$PWD/$run/scratch" "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" -timeout=25 -max_len=16384 \
          -print_final_stats=1 -artifact_prefix="$run/artifacts/" "$run/corpus" "${seeds[@]}" >"$run/log.txt" 2>&1; then
       stats="$(sed -n 's/^stat::number_of_executed_units: */executions /p; s/^stat::average_exec_per_sec: */exec\/s /p' "$run/log.txt" | paste -sd' ')"
       echo "reliability: fuzz_$t ok ($stats)" >&2

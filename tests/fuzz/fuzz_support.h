@@ -2,6 +2,8 @@
 // Shared by the libFuzzer targets in this folder: a per-process scratch folder for the
 // readers that take a path, and the rule for what counts as a finding.
 //
+// Scratch files go to $SPUDLAB_FUZZ_SCRATCH, else /dev/shm, else the temp folder.
+//
 // A reader may refuse its input with a spud::Error (InputError, NumericalError): that is
 // its documented contract. Anything else is a finding and ends the run: a sanitizer
 // report, an abort, a hang (libFuzzer -timeout), an allocation beyond -malloc_limit_mb,
@@ -22,8 +24,13 @@ namespace spud::fuzz {
 inline const std::filesystem::path& scratchDir() {
   static const std::filesystem::path dir = [] {
     namespace fs = std::filesystem;
+    // libFuzzer ends a timed run with _Exit (no atexit): SPUDLAB_FUZZ_SCRATCH lets the
+    // caller put the scratch folders where it cleans up (scripts/reliability.sh does).
     std::error_code ec;
-    const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
+    const char* env = std::getenv("SPUDLAB_FUZZ_SCRATCH");
+    const fs::path base = env && *env                        ? fs::path(env)
+                          : fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm")
+                                                              : fs::temp_directory_path();
     fs::path d = base / ("spudlab-fuzz-" + std::to_string(::getpid()));
     fs::create_directories(d);
     std::atexit([] {
