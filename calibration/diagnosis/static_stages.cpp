@@ -115,7 +115,10 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
     const RigSpec rig = rigWith(s, {{&c, effectFromX(x, c)}});
     double chi2 = 0.0;
     try {
-      for (Stage st : on) chi2 += stageOf(st, rig, d, zSig).gap * stageOf(st, rig, d, zSig).measurements;
+      for (Stage st : on) {
+        const StageGap g = stageOf(st, rig, d, zSig);
+        chi2 += g.gap * g.measurements;
+      }
     } catch (const std::exception&) {
       return std::numeric_limits<double>::infinity();
     }
