@@ -1,6 +1,7 @@
 #include "calibration/diagnosis/instrument_residual.h"
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "core/dsp/fft.h"
@@ -40,6 +41,24 @@ InstrumentResidual::InstrumentResidual(const ident::SubstructureRecord& rec, con
     F_.col(static_cast<Eigen::Index>(s)) = dsp::rfft(rec.force.segment(starts_[s], W).cwiseProduct(window_), W);
 }
 
+std::shared_ptr<const Eigen::MatrixXcd> InstrumentResidual::measuredSegments(Eigen::Index k0, Eigen::Index k1) const {
+  std::lock_guard<std::mutex> lock(*cacheMutex_);
+  auto& slot = measuredCache_[{k0, k1}];
+  if (slot) return slot;
+  const Eigen::Index L = nfft_ / 2 + 1, W = window_.size(), J = Y_.rows();
+  auto ys = std::make_shared<Eigen::MatrixXcd>(W / 2 + 1, static_cast<Eigen::Index>(starts_.size()) * J);
+  Eigen::VectorXcd Yb(L);
+  for (Eigen::Index j = 0; j < J; ++j) {
+    Yb.setZero();
+    Yb.segment(k0, k1 - k0 + 1) = Y_.row(j).segment(k0, k1 - k0 + 1).transpose();
+    const Eigen::VectorXd y = dsp::irfft(Yb, nfft_).head(n_);
+    for (size_t s = 0; s < starts_.size(); ++s)
+      ys->col(static_cast<Eigen::Index>(s * static_cast<size_t>(J)) + j) = dsp::rfft(y.segment(starts_[s], W).cwiseProduct(window_), W);
+  }
+  slot = ys;
+  return slot;
+}
+
 ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double loHz, double hiHz) const {
   const Eigen::Index L = nfft_ / 2 + 1, W = window_.size();
   const double df = fs_ / static_cast<double>(nfft_), dfw = fs_ / static_cast<double>(W);
@@ -51,21 +70,20 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   std::vector<Eigen::MatrixXcd> T;
   m.model->transfer(m.parameters, omega, T);
   const Eigen::Index J = Y_.rows();
-  // Band-limited measured, residual and simulated time series.
-  Eigen::MatrixXd y(J, n_), r(J, n_);
-  Eigen::VectorXcd Yb(L), Rb(L);
+  // Band-limited residual time series; the measured one's segment spectra depend on the
+  // band only and come from the cache.
+  const std::shared_ptr<const Eigen::MatrixXcd> YS = measuredSegments(k0, k1);
+  Eigen::MatrixXd r(J, n_);
+  Eigen::VectorXcd Rb(L);
   for (Eigen::Index j = 0; j < J; ++j) {
-    Yb.setZero();
     Rb.setZero();
     for (Eigen::Index k = k0; k <= k1; ++k) {
       const double w = omega[k - k0];
       C sim = 0.0;
       for (int c = 0; c < 3; ++c) sim += T[static_cast<size_t>(k - k0)](j, c) * A_(c, k) / (m.gain ? m.gain(c, w) : C(1.0));
       if (m.gain) sim *= m.gain(3 + static_cast<int>(j), w);
-      Yb[k] = Y_(j, k);
       Rb[k] = Y_(j, k) - sim;
     }
-    y.row(j) = dsp::irfft(Yb, nfft_).head(n_).transpose();
     r.row(j) = dsp::irfft(Rb, nfft_).head(n_).transpose();
   }
   // Welch lines inside the band, one line clear of its edges when band-limited.
@@ -88,15 +106,16 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
     const Eigen::VectorXcd& F = F_.col(static_cast<Eigen::Index>(s));
     for (Eigen::Index i = 0; i < nl; ++i) out.Sff[i] += std::norm(F[lines[static_cast<size_t>(i)]]);
     for (Eigen::Index j = 0; j < J; ++j) {
-      const Eigen::VectorXd ys = y.row(j).segment(starts_[s], W).transpose().cwiseProduct(window_);
       const Eigen::VectorXd rs = r.row(j).segment(starts_[s], W).transpose().cwiseProduct(window_);
-      const Eigen::VectorXcd YS = dsp::rfft(ys, W), RS = dsp::rfft(rs, W), SS = YS - RS;
+      const Eigen::VectorXcd RS = dsp::rfft(rs, W);
+      const auto YSj = YS->col(static_cast<Eigen::Index>(s * static_cast<size_t>(J)) + j);
+      const Eigen::VectorXcd SS = YSj - RS;
       for (Eigen::Index i = 0; i < nl; ++i) {
         const Eigen::Index q = lines[static_cast<size_t>(i)];
         out.Srf(j, i) += RS[q] * std::conj(F[q]);
-        out.Syf(j, i) += YS[q] * std::conj(F[q]);
+        out.Syf(j, i) += YSj[q] * std::conj(F[q]);
         out.Srr(j, i) += std::norm(RS[q]);
-        out.Syy(j, i) += std::norm(YS[q]);
+        out.Syy(j, i) += std::norm(YSj[q]);
         out.Sss(j, i) += std::norm(SS[q]);
       }
     }

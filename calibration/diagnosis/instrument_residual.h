@@ -11,6 +11,9 @@
 #include <Eigen/Core>
 #include <complex>
 #include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/identification/record.h"
@@ -54,6 +57,11 @@ class InstrumentResidual {
 
  private:
 
+  // Windowed segment spectra of the measured outputs band-limited to lines k0..k1
+  // (W/2+1 x segments*outputs): the same for every model, so made once per band. The
+  // candidates' threads share the record, hence the lock.
+  std::shared_ptr<const Eigen::MatrixXcd> measuredSegments(Eigen::Index k0, Eigen::Index k1) const;
+
   std::string label_;
   double fs_ = 0.0;
   Eigen::Index n_ = 0, nfft_ = 0, first_ = 0, last_ = 0;
@@ -62,6 +70,8 @@ class InstrumentResidual {
   std::vector<Eigen::Index> starts_;  // Welch segment starts
   Eigen::MatrixXcd F_;                // instrument segment spectra: lines x segments
   double scale_ = 0.0;                // one-sided PSD scale
+  std::unique_ptr<std::mutex> cacheMutex_ = std::make_unique<std::mutex>();  // held by pointer: records are moved into vectors
+  mutable std::map<std::pair<Eigen::Index, Eigen::Index>, std::shared_ptr<const Eigen::MatrixXcd>> measuredCache_;
 };
 
 }  // namespace spud::diag
