@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "support/expect_close.h"
+#include "tools/virtual_lab/modal_integrator.h"
 #include "tools/virtual_lab/truth_model.h"
 #include "vlab_fixtures.h"
 
@@ -88,6 +89,45 @@ TEST(VlabAnalytic, DefaultRigDocumentedNumbers) {
   EXPECT_LT(sub[0], 500.0);
   std::cout << "default rig: sway " << t.frequencyHz()[0] << " Hz, complete modes " << t.frequencyHz().head(5).transpose()
             << " Hz; substructure (0-0.46 m) " << sub.transpose() << " Hz\n";
+}
+
+// The modal integrator on one mode, q'' + c q' + w^2 q = f(t), against the closed form
+// for a triangular pulse (0 -> 1 N over 10 steps, back to 0 over 10 more): the pulse is
+// piecewise linear on the step grid, which the first-order-hold discretisation
+// represents exactly, so displacement, velocity and acceleration must agree to rounding,
+// during the pulse and in the free decay after it (measured: 1.2e-8 of the peak after
+// 450 periods, the matrix exponential's rounding accumulated as phase; a step-size error
+// would be of order (w h)^2 / 12 = 1e-3).
+TEST(VlabAnalytic, ModalIntegratorIsExactForAPiecewiseLinearForce) {
+  const double w = 2 * std::numbers::pi * 300.0, c = 2 * 0.002 * w, h = 1.0 / 16000.0, t1 = 10 * h;
+  TruthModel t;
+  t.omega = Eigen::VectorXd::Constant(1, w);
+  t.modalC = Eigen::VectorXd::Constant(1, c);
+  t.phi = Eigen::MatrixXd::Identity(1, 1);
+  const ModalIntegrator integ(t, h, Eigen::VectorXd::Ones(1));
+  // Response from rest to the ramp f = tau (tau >= 0): particular part + free vibration.
+  const double s = c / 2, wd = std::sqrt(w * w - s * s), A = c / (w * w * w * w), B = (s * A - 1 / (w * w)) / wd;
+  auto ramp = [&](double tau, int d) {
+    if (tau < 0) return 0.0;
+    const double e = std::exp(-s * tau), co = std::cos(wd * tau), si = std::sin(wd * tau);
+    const double x = tau / (w * w) - A + e * (A * co + B * si);
+    const double v = 1 / (w * w) + e * ((-s * A + wd * B) * co + (-s * B - wd * A) * si);
+    return d == 0 ? x : d == 1 ? v : tau - c * v - w * w * x;
+  };
+  auto exact = [&](double tau, int d) { return (ramp(tau, d) - 2 * ramp(tau - t1, d) + ramp(tau - 2 * t1, d)) / t1; };
+  const int n = 4000;  // 0.25 s, 450 periods
+  Eigen::VectorXd f(n);
+  for (int i = 0; i < n; ++i) f[i] = exact(i * h, 2) + c * exact(i * h, 1) + w * w * exact(i * h, 0);  // the pulse itself
+  const Eigen::RowVectorXd one = Eigen::RowVectorXd::Ones(1);
+  const Eigen::MatrixXd y = integ.run(f, {{one, Derivative::Displacement}, {one, Derivative::Velocity}, {one, Derivative::Acceleration}});
+  for (int d = 0; d < 3; ++d) {
+    double worst = 0.0, peak = 0.0;
+    for (int i = 0; i < n; ++i) {
+      worst = std::max(worst, std::abs(y(d, i) - exact(i * h, d)));
+      peak = std::max(peak, std::abs(exact(i * h, d)));
+    }
+    EXPECT_LT(worst, 1e-7 * peak) << "derivative " << d;
+  }
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <numbers>
 
 #include "core/analysis/frequency_response.h"
+#include "core/dsp/fft.h"
 #include "core/dsp/welch.h"
 #include "core/util/rng.h"
 #include "tools/virtual_lab/virtual_lab.h"
@@ -18,18 +20,30 @@ namespace {
 
 using cd = std::complex<double>;
 
-// Transfer from the hull force to channel `ch`'s quantity from the truth modes.
-cd transfer(const VirtualLab& lab, int ch, double omega) {
-  const TruthModel& t = lab.truth();
-  const ChannelSpec& spec = lab.config().session.channels[ch];
-  const ChannelOutput o = channelOutput(t.model, spec.quantity, t.channelAt[ch], "test");
-  const Eigen::VectorXd load = forcePattern(t.model, Location::hull(), Component::U);
-  const Eigen::VectorXd left = (o.row * t.phi).transpose(), right = t.phi.transpose() * load;
-  cd h = 0.0;
-  for (Eigen::Index k = 0; k < t.omega.size(); ++k)
-    h += left[k] * right[k] / cd(t.omega[k] * t.omega[k] - omega * omega, omega * t.modalC[k]);
-  return h * std::pow(cd(0.0, omega), static_cast<int>(o.spec.derivative));
-}
+// Transfer from the hull force to channel `ch`'s quantity from the truth modes:
+// H(w) = (i w)^d sum_k (c phi_k)(phi_k^T b) / (w_k^2 - w^2 + i w c_k).
+class Transfer {
+ public:
+  Transfer(const VirtualLab& lab, int ch) : t_(lab.truth()) {
+    const ChannelSpec& spec = lab.config().session.channels[ch];
+    const ChannelOutput o = channelOutput(t_.model, spec.quantity, t_.channelAt[ch], "test");
+    const Eigen::VectorXd load = forcePattern(t_.model, Location::hull(), Component::U);
+    left_ = (o.row * t_.phi).transpose();
+    right_ = t_.phi.transpose() * load;
+    derivative_ = static_cast<int>(o.spec.derivative);
+  }
+  cd operator()(double omega) const {
+    cd h = 0.0;
+    for (Eigen::Index k = 0; k < t_.omega.size(); ++k)
+      h += left_[k] * right_[k] / cd(t_.omega[k] * t_.omega[k] - omega * omega, omega * t_.modalC[k]);
+    return h * std::pow(cd(0.0, omega), derivative_);
+  }
+
+ private:
+  const TruthModel& t_;
+  Eigen::VectorXd left_, right_;
+  int derivative_ = 0;
+};
 
 Eigen::VectorXd whiteForce(Eigen::Index n, double sigma, std::uint64_t seed) {
   Rng rng(seed);
@@ -38,45 +52,63 @@ Eigen::VectorXd whiteForce(Eigen::Index n, double sigma, std::uint64_t seed) {
   return f;
 }
 
-// DISABLED: band power comes out ~1.25x the prediction for every channel; the cause
-// (test prediction or simulator) is not found yet.
-TEST(VlabSpectra, DISABLED_ResponsePsdMatchesHSfHInBand) {
+// The response's Welch PSD against H S_F H^H for this record's own force: the force
+// channel's spectrum times H (truth modes) line by line on a zero-padded FFT (the
+// padding, 24 s, outlasts every mode's memory), back to time, through the same Welch
+// estimator. The comparison is realisation by realisation, so the estimator's scatter
+// cancels and what is left is the simulator's error (integrator, decimation) and the
+// first-order hold: the truth is driven by the force interpolated linearly between the
+// fine steps, whose spectrum is the samples' times sinc^2(f h), 0.2% less power in band
+// (the hull accelerometer, whose feedthrough is evaluated at the steps, has none).
+//
+// The ensemble form, Welch's expectation (K * |H|^2) S_F with K the Hann kernel, is not
+// a 3% test of one record: the band power of CH2, CH4, CH5 is that of three modes
+// (284, 292, 321 Hz) with zeta ~ 0.2%, i.e. a 1.1-1.3 Hz wide narrow-band process whose
+// power, averaged over T = 7.7 s, scatters by about 1/sqrt(T zeta omega) per mode. Over
+// 40 force seeds that ratio was 1.014 +- 0.022 (mean, standard error), scatter 14% per
+// record; seed 7 drew 1.27. The broadband hull accelerometer: 0.9994, scatter 0.6%.
+TEST(VlabSpectra, ResponsePsdMatchesHSfHInBand) {
   const VirtualLab lab(defaultCase());
   const double rate = 2000.0, h = 1.0 / (rate * 8);
   const int points = 16384;
-  const Eigen::VectorXd f = whiteForce(static_cast<Eigen::Index>((points + 100) * 8), 5.0, 7);
+  Eigen::VectorXd f = whiteForce(static_cast<Eigen::Index>((points + 100) * 8), 5.0, 7);
+  // At rest until a kernel half-width after the first sample: the force channel (the
+  // anti-alias kernel spans +-24 samples) then holds all of the force that acted.
+  f.head(static_cast<Eigen::Index>(std::ceil(2 * VirtualLab::preroll(rate) / h))).setZero();
   const std::vector<int> chans = {0, 1, 3, 4, 6};  // force, interface accel, gyro, CH5, hull accel
   const Eigen::MatrixXd y = lab.simulateSampled(f, h, rate, points, chans);
+  const Eigen::Index nfft = dsp::fastFftLength(4 * points);
+  const Eigen::VectorXd freq = dsp::rfftFrequencies(nfft, rate);
+  const Eigen::VectorXcd F = dsp::rfft(y.row(0).transpose(), nfft);
+  Eigen::MatrixXd x(points, 2);  // simulated, predicted
   dsp::WelchOptions wo;
   wo.sampleRate = rate;
   wo.segment = 1024;
-  const int skip = 1000;  // start-up transient of the in-band modes (> 10 time constants)
-  const Eigen::MatrixXd x = y.rightCols(points - skip).transpose();
-  const dsp::CrossSpectrum S = dsp::welchCsd(x, wo);
-  const double df = S.frequency[1] - S.frequency[0];
-  // Welch's line k sees |H|^2 S_F through the Hann window's spectral kernel
-  // K(d) = |W(d)|^2 / (fs sum w^2) (unit area): resonances just outside the band leak in.
-  const Eigen::VectorXd win = dsp::makeWindow(dsp::Window::Hann, wo.segment);
-  const int sub = 16, span = 8;  // kernel sampled at df/sub over +-span lines
-  std::vector<double> K;
-  for (int m = -span * sub; m <= span * sub; ++m) {
-    std::complex<double> W = 0.0;
-    for (Eigen::Index n = 0; n < win.size(); ++n)
-      W += win[n] * std::exp(std::complex<double>(0, -2 * std::numbers::pi * (m * df / sub) * n / rate));
-    K.push_back(std::norm(W) / (rate * win.squaredNorm()) * df / sub);
-  }
   for (std::size_t c = 1; c < chans.size(); ++c) {
-    double measured = 0.0, predicted = 0.0;
+    const Transfer H(lab, chans[c]);
+    Eigen::VectorXcd Y(F.size());
+    for (Eigen::Index k = 0; k < F.size(); ++k) Y[k] = H(2 * std::numbers::pi * freq[k]) * F[k];
+    x.col(0) = y.row(static_cast<Eigen::Index>(c)).transpose();
+    x.col(1) = dsp::irfft(Y, nfft).head(points);
+    const dsp::CrossSpectrum S = dsp::welchCsd(x, wo);
+    double measured = 0.0, predicted = 0.0, worstLine = 0.0;
+    cd cross = 0.0;
     for (Eigen::Index k = 0; k < S.frequency.size(); ++k) {
-      const double fk = S.frequency[k];
-      if (fk < 200.0 || fk > 500.0) continue;
-      double h2 = 0.0;
-      for (int m = -span * sub; m <= span * sub; ++m)
-        h2 += std::norm(transfer(lab, chans[c], 2 * std::numbers::pi * (fk + m * df / sub))) * K[m + span * sub];
-      measured += S.S[k](c, c).real();
-      predicted += h2 * S.S[k](0, 0).real();
+      if (S.frequency[k] < 200.0 || S.frequency[k] > 500.0) continue;
+      cross += S.S[k](0, 1);
+      measured += S.S[k](0, 0).real();
+      predicted += S.S[k](1, 1).real();
+      worstLine = std::max(worstLine, std::abs(S.S[k](0, 0).real() / S.S[k](1, 1).real() - 1.0));
     }
-    EXPECT_NEAR(measured / predicted, 1.0, 0.03) << "channel " << lab.config().session.channels[chans[c]].channel;
+    const std::string name = lab.config().session.channels[chans[c]].channel;
+    EXPECT_NEAR(measured / predicted, 1.0, 0.03) << "channel " << name;
+    EXPECT_LT(worstLine, 0.03) << "channel " << name;
+    // Timing, which a PSD cannot see: the in-band cross-spectrum's phase. 1e-3 rad is
+    // 0.45 us at 350 Hz (a 7 us lag would give 0.015 rad); measured below 3e-5 rad.
+    EXPECT_LT(std::abs(std::arg(cross)), 1e-3) << "channel " << name;
+    std::cout << "PSD vs H S_F H^H, 200-500 Hz: channel " << name << " band power ratio " << measured / predicted
+              << ", worst line " << 100 * worstLine << " %, cross/predicted " << std::abs(cross) / predicted << " phase "
+              << std::arg(cross) << " rad\n";
   }
 }
 
