@@ -48,6 +48,29 @@ void BM_ReducedTransfer200to500(benchmark::State& state) {
 }
 BENCHMARK(BM_ReducedTransfer200to500)->Unit(benchmark::kMicrosecond);
 
+// The per-evaluation part: the 16 x 16 eigenproblem, static shapes and residues.
+void BM_PoleResidue(benchmark::State& state) {
+  const Setup& s = setup();
+  for (auto _ : state) benchmark::DoNotOptimize(s.reduced.poleResidue(s.p).residues.data());
+}
+BENCHMARK(BM_PoleResidue)->Unit(benchmark::kMicrosecond);
+
+// The per-line part of the pole-residue form on the same 2458 lines as BM_ReducedTransfer200to500.
+void BM_TransferOnLines200to500(benchmark::State& state) {
+  const Setup& s = setup();
+  const double df = 2000.0 / 16384.0;
+  const Eigen::Index lines = static_cast<Eigen::Index>(300.0 / df) + 1;
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(lines, 200.0, 200.0 + (lines - 1) * df) * (2 * std::numbers::pi);
+  const PoleResidueTransfer t = s.reduced.poleResidue(s.p);
+  Eigen::MatrixXd re, im;
+  for (auto _ : state) {
+    transferOnLines(t, w, re, im);
+    benchmark::DoNotOptimize(re.data());
+  }
+  state.counters["modes"] = static_cast<double>(t.lambda.size());
+}
+BENCHMARK(BM_TransferOnLines200to500)->Unit(benchmark::kMicrosecond);
+
 void BM_TimeDomainFitness(benchmark::State& state) {
   const Setup& s = setup();
   const TimeDomainObjective obj(s.reduced, s.record, ObjectiveOptions{});

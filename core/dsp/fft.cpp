@@ -2,7 +2,9 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <utility>
 
@@ -24,26 +26,32 @@ std::mutex& plannerMutex() {
   return m;
 }
 
-const PlanPair& plansFor(Eigen::Index n, bool portable = false) {
+enum class Layout { Unaligned, Portable, Aligned };
+
+const PlanPair& plansFor(Eigen::Index n, Layout layout) {
   // Never destroyed: the plans live as long as the process, so a transform running while
   // the program exits finds its plan, and LeakSanitizer sees them reachable.
-  static auto& cache = *new std::map<std::pair<Eigen::Index, bool>, PlanPair>;
+  static auto& cache = *new std::map<std::pair<Eigen::Index, Layout>, PlanPair>;
   std::lock_guard<std::mutex> lock(plannerMutex());
-  auto it = cache.find({n, portable});
+  auto it = cache.find({n, layout});
   if (it != cache.end()) return it->second;
   double* in = fftw_alloc_real(static_cast<size_t>(n));
   fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(n / 2 + 1));
   PlanPair p;
   // FFTW picks SIMD kernels by CPU, which can change the last bit between machines;
   // portable plans give up SIMD so that generated signals are bit-identical everywhere.
-  const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED | (portable ? FFTW_NO_SIMD : 0u);
+  // Aligned plans run only on fftw_alloc'd arrays (RealFftWorkspace), like the ones planned on.
+  const unsigned flags = FFTW_ESTIMATE | (layout == Layout::Aligned ? 0u : FFTW_UNALIGNED) |
+                         (layout == Layout::Portable ? FFTW_NO_SIMD : 0u);
   p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, flags);
   p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, flags);
   fftw_free(in);
   fftw_free(out);
   if (!p.forward || !p.backward) throw NumericalError("FFTW could not plan a transform of length " + std::to_string(n));
-  return cache.emplace(std::make_pair(n, portable), p).first->second;
+  return cache.emplace(std::make_pair(n, layout), p).first->second;
 }
+
+const PlanPair& plansFor(Eigen::Index n, bool portable) { return plansFor(n, portable ? Layout::Portable : Layout::Unaligned); }
 
 }  // namespace
 
@@ -66,6 +74,35 @@ Eigen::VectorXd irfft(const Eigen::Ref<const Eigen::VectorXcd>& X, Eigen::Index 
   Eigen::VectorXd x(nfft);
   fftw_execute_dft_c2r(plansFor(nfft, portable).backward, reinterpret_cast<fftw_complex*>(work.data()), x.data());
   return x / static_cast<double>(nfft);
+}
+
+RealFftWorkspace::RealFftWorkspace(Eigen::Index n)
+    : n_(n),
+      time_(fftw_alloc_real(static_cast<size_t>(std::max<Eigen::Index>(n, 1)))),
+      spectrum_(reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(static_cast<size_t>(n / 2 + 1)))),
+      plans_(nullptr) {
+  if (n < 2) throw Error("RealFftWorkspace: the transform length must be at least 2, got " + std::to_string(n));
+  if (!time_ || !spectrum_) throw NumericalError("FFTW could not allocate a transform of length " + std::to_string(n));
+  plans_ = &plansFor(n, Layout::Aligned);
+}
+
+RealFftWorkspace::~RealFftWorkspace() {
+  fftw_free(time_);
+  fftw_free(spectrum_);
+}
+
+void RealFftWorkspace::forward() {
+  fftw_execute_dft_r2c(static_cast<const PlanPair*>(plans_)->forward, time_, reinterpret_cast<fftw_complex*>(spectrum_));
+}
+
+void RealFftWorkspace::backward() {
+  fftw_execute_dft_c2r(static_cast<const PlanPair*>(plans_)->backward, reinterpret_cast<fftw_complex*>(spectrum_), time_);
+}
+
+RealFftWorkspace& threadFftWorkspace(Eigen::Index n) {
+  thread_local std::unique_ptr<RealFftWorkspace> ws;
+  if (!ws || ws->size() != n) ws = std::make_unique<RealFftWorkspace>(n);
+  return *ws;
 }
 
 Eigen::VectorXd rfftFrequencies(Eigen::Index nfft, double fs) {

@@ -86,14 +86,34 @@ Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const 
 }
 
 Eigen::MatrixXd TimeDomainObjective::simulated(const SubstructureParameters& p) const {
-  std::vector<Eigen::MatrixXcd> T;
-  model_.transfer(p, omega_, T);
+  Eigen::MatrixXd Tre, Tim;
+  transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
+  // Per output: spectrum -> time, cut to the record's length, then the band filter
+  // (forward, lines outside the band removed, back), on one aligned workspace.
+  dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
+  Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
+  Eigen::Map<Eigen::VectorXd> y = ws.time();
+  const double scale = 1.0 / (static_cast<double>(nfft_) * static_cast<double>(nfft_));
   Eigen::MatrixXd out(measured_.rows(), measured_.cols());
-  Eigen::VectorXcd Y = Eigen::VectorXcd::Zero(nfft_ / 2 + 1);
   for (Eigen::Index i = 0; i < out.rows(); ++i) {
-    for (Eigen::Index k = 0; k < omega_.size(); ++k) Y[1 + k] = T[static_cast<size_t>(k)].row(i) * inputSpectrum_.col(k);
-    const Eigen::VectorXd cut = dsp::irfft(Y, nfft_).head(samples_);
-    out.row(i) = bandFilter(cut).segment(first_, last_ - first_).transpose();
+    Y[0] = 0.0;
+    for (Eigen::Index k = 0; k < omega_.size(); ++k) {
+      double yr = 0.0, yi = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double tr = Tre(k, i * 3 + c), ti = Tim(k, i * 3 + c);
+        const double xr = inputSpectrum_(c, k).real(), xi = inputSpectrum_(c, k).imag();
+        yr += tr * xr - ti * xi;
+        yi += tr * xi + ti * xr;
+      }
+      Y[1 + k] = {yr, yi};
+    }
+    ws.backward();
+    y.tail(nfft_ - samples_).setZero();
+    ws.forward();
+    Y.head(kLo_).setZero();
+    Y.tail(Y.size() - kHi_ - 1).setZero();
+    ws.backward();
+    out.row(i) = y.segment(first_, last_ - first_).transpose() * scale;
   }
   return out;
 }
@@ -151,15 +171,24 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
       if (p > 0) line = dsp::parzenSmooth(line, static_cast<int>(p));
       for (Eigen::Index k = 0; k <= b - a; ++k) S[static_cast<size_t>(k)](i, j) = line[k] * scale;
     }
+  // Lines x entries (row-major block entries r * cols + c), each entry contiguous over
+  // the band lines for the vectorised evaluation.
+  const Eigen::Index L = kHi - kLo + 1;
+  saa_ = Eigen::MatrixXcd(L, 9);
+  syy_ = Eigen::MatrixXcd(L, no * no);
+  if (iv) saf_ = Eigen::MatrixXcd(L, 3), syf_ = Eigen::MatrixXcd(L, no);
   for (Eigen::Index k = kLo; k <= kHi; ++k) {
     const Eigen::MatrixXcd& m = S[static_cast<size_t>(k - a)];
-    Saa_.push_back(m.topLeftCorner(3, 3));
-    Syy_.push_back(m.block(3, 3, no, no));
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) saa_(k - kLo, r * 3 + c) = m(r, c);
+    for (Eigen::Index r = 0; r < no; ++r)
+      for (Eigen::Index c = 0; c < no; ++c) syy_(k - kLo, r * no + c) = m(3 + r, 3 + c);
     if (iv) {
-      Saf_.push_back(m.block(0, nc - 1, 3, 1));
-      Syf_.push_back(m.block(3, nc - 1, no, 1));
+      for (int r = 0; r < 3; ++r) saf_(k - kLo, r) = m(r, nc - 1);
+      for (Eigen::Index r = 0; r < no; ++r) syf_(k - kLo, r) = m(3 + r, nc - 1);
     }
   }
+  saaRe_ = saa_.real(), saaIm_ = saa_.imag(), syyRe_ = syy_.real(), syyIm_ = syy_.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
   Eigen::VectorXd ms(no);
@@ -173,39 +202,127 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
     throw InputError(rec.label, "the record has " + std::to_string(no) + " internal channels, the model " + std::to_string(model.outputCount()));
 }
 
+namespace {
+
+constexpr Eigen::Index kLineChunk = 128;
+
+// Everything the eq. 4.1 sum reads, entries contiguous over the L band lines.
+struct CrossTerms {
+  const double *tr, *ti;          // transfer, L x (no * 3)
+  const double *saaR, *saaI;      // S_aa, L x 9
+  const double *syyR, *syyI;      // S_yy^meas, L x (no * no)
+  const double* weight;           // no x no, column-major
+  Eigen::Index no, L;
+};
+
+// Lines k0..k0+n-1: acc[k] += sum over j <= l of w_jl |S^meas_jl - (T S_aa T^H)_jl|; the
+// terms also go to residuals[k * pairs + pair] when given. All inner loops run over lines
+// (vectorised); cloned for AVX2+FMA where the CPU has it.
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* ur, double* ui, double* acc,
+                        double* residuals) {
+  const Eigen::Index L = t.L, no = t.no, pairs = no * (no + 1) / 2;
+  // U_jd = sum_c T_jc S_cd
+  for (Eigen::Index j = 0; j < no; ++j)
+    for (int d = 0; d < 3; ++d) {
+      double* __restrict r = ur + (j * 3 + d) * kLineChunk;
+      double* __restrict i = ui + (j * 3 + d) * kLineChunk;
+      for (Eigen::Index k = 0; k < n; ++k) r[k] = i[k] = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double* a = t.tr + (j * 3 + c) * L + k0;
+        const double* b = t.ti + (j * 3 + c) * L + k0;
+        const double* sr = t.saaR + (c * 3 + d) * L + k0;
+        const double* si = t.saaI + (c * 3 + d) * L + k0;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          r[k] += a[k] * sr[k] - b[k] * si[k];
+          i[k] += a[k] * si[k] + b[k] * sr[k];
+        }
+      }
+    }
+  Eigen::Index pair = 0;
+  for (Eigen::Index j = 0; j < no; ++j)
+    for (Eigen::Index l = j; l < no; ++l, ++pair) {
+      const double* mr = t.syyR + (j * no + l) * L + k0;
+      const double* mi = t.syyI + (j * no + l) * L + k0;
+      const double w = t.weight[l * no + j];
+      for (Eigen::Index k = 0; k < n; ++k) {
+        double sr = 0.0, si = 0.0;  // S^sim_jl = sum_d U_jd conj(T_ld)
+        for (int d = 0; d < 3; ++d) {
+          const double a = t.tr[(l * 3 + d) * L + k0 + k], b = t.ti[(l * 3 + d) * L + k0 + k];
+          const double u = ur[(j * 3 + d) * kLineChunk + k], v = ui[(j * 3 + d) * kLineChunk + k];
+          sr += u * a + v * b;
+          si += v * a - u * b;
+        }
+        const double dr = mr[k] - sr, di = mi[k] - si, r = std::sqrt(dr * dr + di * di) * w;
+        acc[k] += r;
+        if (residuals) residuals[(k0 + k) * pairs + pair] = r;
+      }
+    }
+}
+
+}  // namespace
+
+double FrequencyDomainObjective::evaluate(const SubstructureParameters& p, Eigen::VectorXd* residuals) const {
+  Eigen::MatrixXd Tre, Tim;
+  transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
+  const Eigen::Index no = weight_.rows(), L = omega_.size();
+  if (saf_.size()) {  // instrumental variable: S_yf = T S_af
+    if (residuals) residuals->resize(L * no);
+    double sum = 0.0;
+    for (Eigen::Index k = 0; k < L; ++k)
+      for (Eigen::Index j = 0; j < no; ++j) {
+        double re = syf_(k, j).real(), im = syf_(k, j).imag();
+        for (int c = 0; c < 3; ++c) {
+          const double a = Tre(k, j * 3 + c), b = Tim(k, j * 3 + c), sr = saf_(k, c).real(), si = saf_(k, c).imag();
+          re -= a * sr - b * si;
+          im -= a * si + b * sr;
+        }
+        const double r = std::sqrt(re * re + im * im) * ivWeight_[j];
+        sum += r;
+        if (residuals) (*residuals)[k * no + j] = r;
+      }
+    return sum;
+  }
+  if (residuals) residuals->resize(L * no * (no + 1) / 2);
+  const CrossTerms t{Tre.data(), Tim.data(), saaRe_.data(), saaIm_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
+  std::vector<double> u(static_cast<size_t>(2 * no * 3 * kLineChunk)), acc(static_cast<size_t>(kLineChunk), 0.0);
+  for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)
+    crossResidualChunk(t, k0, std::min(kLineChunk, L - k0), u.data(), u.data() + no * 3 * kLineChunk, acc.data(),
+                       residuals ? residuals->data() : nullptr);
+  double sum = 0.0;
+  for (double a : acc) sum += a;
+  return sum;
+}
+
 Eigen::VectorXd FrequencyDomainObjective::residuals(const SubstructureParameters& p) const {
-  std::vector<Eigen::MatrixXcd> T;
-  model_.transfer(p, omega_, T);
-  const Eigen::Index no = weight_.rows(), pairs = no * (no + 1) / 2;
-  if (!Saf_.empty()) {  // instrumental variable: S_yf = T S_af
-    Eigen::VectorXd r(static_cast<Eigen::Index>(T.size()) * no);
-    for (size_t k = 0; k < T.size(); ++k)
-      r.segment(static_cast<Eigen::Index>(k) * no, no) = (Syf_[k] - T[k] * Saf_[k]).cwiseAbs().cwiseProduct(ivWeight_);
-    return r;
-  }
-  Eigen::VectorXd r(static_cast<Eigen::Index>(T.size()) * pairs);
-  Eigen::Index idx = 0;
-  for (size_t k = 0; k < T.size(); ++k) {
-    const Eigen::MatrixXcd sim = T[k] * Saa_[k] * T[k].adjoint();
-    for (Eigen::Index j = 0; j < no; ++j)
-      for (Eigen::Index l = j; l < no; ++l) r[idx++] = std::abs(Syy_[k](j, l) - sim(j, l)) * weight_(j, l);
-  }
+  Eigen::VectorXd r;
+  evaluate(p, &r);
   return r;
 }
 
-double FrequencyDomainObjective::fitness(const SubstructureParameters& p) const { return 1.0 / (opt_.c + residuals(p).sum()); }
+double FrequencyDomainObjective::fitness(const SubstructureParameters& p) const { return 1.0 / (opt_.c + evaluate(p, nullptr)); }
 
 Eigen::MatrixXd FrequencyDomainObjective::measuredPsd() const {
-  Eigen::MatrixXd out(weight_.rows(), static_cast<Eigen::Index>(Syy_.size()));
-  for (size_t k = 0; k < Syy_.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = Syy_[k].diagonal().real();
+  const Eigen::Index no = weight_.rows();
+  Eigen::MatrixXd out(no, omega_.size());
+  for (Eigen::Index j = 0; j < no; ++j) out.row(j) = syyRe_.col(j * no + j).transpose();
   return out;
 }
 
 Eigen::MatrixXd FrequencyDomainObjective::simulatedPsd(const SubstructureParameters& p) const {
-  std::vector<Eigen::MatrixXcd> T;
-  model_.transfer(p, omega_, T);
-  Eigen::MatrixXd out(weight_.rows(), static_cast<Eigen::Index>(T.size()));
-  for (size_t k = 0; k < T.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = (T[k] * Saa_[k] * T[k].adjoint()).diagonal().real();
+  Eigen::MatrixXd Tre, Tim;
+  transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
+  const Eigen::Index no = weight_.rows();
+  Eigen::MatrixXd out(no, omega_.size());
+  for (Eigen::Index k = 0; k < omega_.size(); ++k)
+    for (Eigen::Index j = 0; j < no; ++j) {  // (T S_aa T^H)_jj
+      std::complex<double> s = 0.0;
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d)
+          s += std::complex<double>(Tre(k, j * 3 + c), Tim(k, j * 3 + c)) * saa_(k, c * 3 + d) *
+               std::complex<double>(Tre(k, j * 3 + d), -Tim(k, j * 3 + d));
+      out(j, k) = s.real();
+    }
   return out;
 }
 

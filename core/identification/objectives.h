@@ -5,6 +5,7 @@
 // time-step error (a plain Newmark at the records' 0.5 ms step lowers the ~500 Hz mode by
 // ~20% and biases support_kr; see ident_objectives_test).
 #include <Eigen/Core>
+#include <complex>
 #include <vector>
 
 #include "core/identification/record.h"
@@ -68,11 +69,17 @@ class FrequencyDomainObjective {
   Eigen::MatrixXd simulatedPsd(const SubstructureParameters& p) const;
 
  private:
+  // Sum of the weighted terms; fills `residuals` when given.
+  double evaluate(const SubstructureParameters& p, Eigen::VectorXd* residuals) const;
+
   const ReducedSubstructure& model_;
   ObjectiveOptions opt_;
   Eigen::VectorXd omega_, freqHz_;
-  std::vector<Eigen::MatrixXcd> Saa_, Syy_;  // per band line: interface (3x3) and output cross-PSD
-  std::vector<Eigen::VectorXcd> Saf_, Syf_;  // per band line: cross-PSD with the force (IV form)
+  // Band lines x block entries (row-major r * cols + c): interface (3 x 3) and output
+  // (outputs x outputs) cross-PSD, real and imaginary parts apart for the vectorised sum;
+  // with the force (IV form): S_af (3) and S_yf (outputs).
+  Eigen::MatrixXcd saa_, syy_, saf_, syf_;
+  Eigen::MatrixXd saaRe_, saaIm_, syyRe_, syyIm_;
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
   Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])
 };

@@ -1,5 +1,7 @@
 #include "core/identification/reduced_substructure.h"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <numbers>
@@ -183,6 +185,102 @@ void ReducedSubstructure::transfer(const SubstructureParameters& p, const Eigen:
         T(j, cc) = C(outJ_(j, cc) - acc[2 * i], -acc[2 * i + 1]);
       }
   }
+}
+
+PoleResidueTransfer ReducedSubstructure::poleResidue(const SubstructureParameters& p) const {
+  if (!(p.alpha >= 0.0) || !(p.beta >= 0.0)) throw NumericalError("Rayleigh alpha and beta must be >= 0");
+  const ModalSet m = reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr));
+  // Psi = -K_red^-1 K_rj from the mass-normalised modes: K_red^-1 = phi Lambda^-1 phi^T.
+  const Eigen::MatrixXd psi = -m.phi * (m.lambda.cwiseInverse().asDiagonal() * (m.phi.transpose() * KrjCb_));
+  PoleResidueTransfer t;
+  t.direct = outJ_ + outR_ * psi;
+  t.lambda = m.lambda;
+  t.damping = (p.alpha + p.beta * m.lambda.array()).matrix();
+  t.alpha = p.alpha;
+  const Eigen::MatrixXd a = outR_ * m.phi;                          // outputs x modes
+  const Eigen::MatrixXd b = m.phi.transpose() * (Mcb_ * psi + MrjCb_);  // modes x 3
+  const Eigen::Index no = a.rows(), nm = a.cols();
+  t.residues.resize(no * 3, nm);
+  for (Eigen::Index j = 0; j < no; ++j)
+    for (int c = 0; c < 3; ++c) t.residues.row(j * 3 + c) = a.row(j).cwiseProduct(b.col(c).transpose());
+  return t;
+}
+
+namespace {
+
+// T on n lines for ne = outputs * 3 entries: the modal factors h_q(w_k) of all modes
+// accumulated into G_e(w_k) = sum_q R_eq h_q(w_k), then T = D + (w^2 - i w alpha) G.
+// Blocks of 4 lines with NE accumulators each stay in registers over the mode loop; the
+// division and the multiply-adds are the whole cost. Cloned for AVX2+FMA where the CPU
+// has it; the default clone is plain SSE2.
+template <int NE>
+__attribute__((always_inline)) inline void transferBlock(const double* lambda, const double* damping, const double* residues,
+                                                         Eigen::Index nm, const double* direct, double alpha, const double* w,
+                                                         Eigen::Index stride, double* re, double* im) {
+  double ar[NE][4] = {}, ai[NE][4] = {};
+  for (Eigen::Index q = 0; q < nm; ++q) {
+    double zr[4], zi[4];
+    for (int k = 0; k < 4; ++k) {
+      const double a = lambda[q] - w[k] * w[k], b = w[k] * damping[q], d = 1.0 / (a * a + b * b);
+      zr[k] = a * d;
+      zi[k] = -b * d;
+    }
+    for (int e = 0; e < NE; ++e) {
+      const double r = residues[q * NE + e];
+      for (int k = 0; k < 4; ++k) {
+        ar[e][k] += r * zr[k];
+        ai[e][k] += r * zi[k];
+      }
+    }
+  }
+  for (int e = 0; e < NE; ++e)
+    for (int k = 0; k < 4; ++k) {  // (w^2 - i w alpha)(ar + i ai) + D
+      const double w2 = w[k] * w[k], wa = w[k] * alpha;
+      re[e * stride + k] = direct[e] + w2 * ar[e][k] + wa * ai[e][k];
+      im[e * stride + k] = w2 * ai[e][k] - wa * ar[e][k];
+    }
+}
+
+template <int NE>
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void transferBlocks(const double* lambda, const double* damping, const double* residues, Eigen::Index nm, const double* direct,
+                    double alpha, const double* w, Eigen::Index blocks, Eigen::Index stride, double* re, double* im) {
+  for (Eigen::Index b = 0; b < blocks; ++b)
+    transferBlock<NE>(lambda, damping, residues, nm, direct, alpha, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+}
+
+// Any entry count, one line at a time (the tail of the grid and unusual output counts).
+void transferLine(const double* lambda, const double* damping, const double* residues, Eigen::Index nm, Eigen::Index ne,
+                  const double* direct, double alpha, double w, Eigen::Index stride, double* re, double* im) {
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    double gr = 0.0, gi = 0.0;
+    for (Eigen::Index q = 0; q < nm; ++q) {
+      const double a = lambda[q] - w * w, b = w * damping[q], d = 1.0 / (a * a + b * b);
+      gr += residues[q * ne + e] * a * d;
+      gi -= residues[q * ne + e] * b * d;
+    }
+    re[e * stride] = direct[e] + w * w * gr + w * alpha * gi;
+    im[e * stride] = w * w * gi - w * alpha * gr;
+  }
+}
+
+}  // namespace
+
+void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega, Eigen::MatrixXd& re, Eigen::MatrixXd& im) {
+  const Eigen::Index nm = t.lambda.size(), ne = t.residues.rows(), L = omega.size();
+  re.resize(L, ne);
+  im.resize(L, ne);
+  Eigen::VectorXd direct(ne);
+  for (Eigen::Index e = 0; e < ne; ++e) direct[e] = t.direct(e / 3, e % 3);
+  const Eigen::MatrixXd residues = t.residues;  // column q: the mode's ne residues, contiguous
+  const double *l = t.lambda.data(), *c = t.damping.data(), *r = residues.data(), *d = direct.data();
+  Eigen::Index done = 0;
+  const Eigen::Index blocks = L / 4;
+  double *pr = re.data(), *pi = im.data();
+  if (ne == 6) transferBlocks<6>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 3) transferBlocks<3>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 9) transferBlocks<9>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  for (Eigen::Index k = done; k < L; ++k) transferLine(l, c, r, nm, ne, d, t.alpha, omega[k], L, pr + k, pi + k);
 }
 
 Eigen::VectorXd ReducedSubstructure::frequenciesHz(const SubstructureParameters& p) const {

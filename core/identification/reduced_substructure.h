@@ -26,6 +26,27 @@ struct SubstructureParameters {
   double beta = 0.0;       // s
 };
 
+// The transfer in pole-residue form for one parameter set, exact in the reduced basis:
+//   T(w) = D + (w^2 - i w alpha) sum_q R_q / (lambda_q - w^2 + i w c_q),  c_q = alpha + beta lambda_q.
+// With the static shapes Psi = -K_rr^-1 K_rj, u_r = Psi u_j + eta, and Rayleigh damping
+// (C = alpha M + beta K on every block), the interface load on eta reduces to
+// (w^2 - i w alpha)(M_rr Psi + M_rj) u_j: one real residue per mode and line instead of a
+// stiffness and a mass term, D = S_j + S_r Psi real and w-independent, and R_q =
+// (S_r phi_q)(phi_q^T (M_rr Psi + M_rj)) real and rank one. Evaluating T on many lines is
+// then one complex reciprocal per mode and line and one real matrix product (transferOnLines).
+struct PoleResidueTransfer {
+  Eigen::MatrixXd direct;     // D, outputs x 3 (interface u, v, theta)
+  Eigen::VectorXd lambda;     // lambda_q = omega_q^2 of the fixed-interface modes
+  Eigen::VectorXd damping;    // c_q
+  Eigen::MatrixXd residues;   // (outputs * 3) x modes, row output * 3 + input
+  double alpha = 0.0;
+};
+
+// T on the lines `omega` (rad/s) as real and imaginary parts, lines x (outputs * 3): column
+// output * 3 + input holds that entry on every line (contiguous, for vectorised loops). Allocation-free after the first call per
+// thread and size; compared with ReducedSubstructure::transfer in ident_test.
+void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega, Eigen::MatrixXd& re, Eigen::MatrixXd& im);
+
 // Interface inputs the records carry, in the order of the interface DOFs' meaning.
 enum class InterfaceSignal { AccelerationX, AccelerationY, AngularAcceleration };
 
@@ -45,7 +66,10 @@ class ReducedSubstructure {
   // Transfer from interface accelerations (ax, ay, theta'' of the interface node) to the
   // output accelerations at circular frequencies `omega`: result[k] is outputs x 3.
   // Throws NumericalError for non-physical parameters.
+  // The straightforward modal sum (stiffness and mass interface loads per mode and line):
+  // the reference for poleResidue + transferOnLines, which the objectives use.
   void transfer(const SubstructureParameters& p, const Eigen::VectorXd& omega, std::vector<Eigen::MatrixXcd>& out) const;
+  PoleResidueTransfer poleResidue(const SubstructureParameters& p) const;
 
   // Fixed-interface natural frequencies (Hz) for a parameter set (the in-band modes).
   Eigen::VectorXd frequenciesHz(const SubstructureParameters& p) const;

@@ -59,6 +59,33 @@ TEST(ReducedSubstructure, EqualsTheFullSubstructureTransfer) {
   EXPECT_TRUE(test::relClose(all.frequenciesHz(p)[0], r2.frequenciesHz(p)[0], 1e-9));
 }
 
+TEST(ReducedSubstructure, PoleResidueFormEqualsTheModalSum) {
+  // The fast path (static shapes + one real residue per mode, lines in chunks of 256)
+  // against the straightforward stiffness-and-mass modal sum, over 0-1000 Hz on 700 lines
+  // (three chunks), for parameters across the search bounds.
+  const auto& c = lab();
+  const ReducedSubstructure kept(c.model, 0, 0.428, c.internal, 12), all(c.model, 0, 0.428, c.internal, -1);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(700, 2 * M_PI * 1.0, 2 * M_PI * 1000.0);
+  for (const ReducedSubstructure* r : {&kept, &all})
+    for (const SubstructureParameters& p : {SubstructureParameters{300.0, 0.0, 0.0}, SubstructureParameters{600.0, 0.5, 2e-6},
+                                             SubstructureParameters{1100.0, 20.0, 2e-5}}) {
+      std::vector<Eigen::MatrixXcd> T;
+      r->transfer(p, w, T);
+      Eigen::MatrixXd re, im;
+      transferOnLines(r->poleResidue(p), w, re, im);
+      ASSERT_EQ(re.cols(), r->outputCount() * 3);
+      ASSERT_EQ(re.rows(), w.size());
+      double worst = 0.0;
+      for (Eigen::Index k = 0; k < w.size(); ++k)
+        for (Eigen::Index j = 0; j < r->outputCount(); ++j)
+          for (int cc = 0; cc < 3; ++cc) {
+            const std::complex<double> fast(re(k, j * 3 + cc), im(k, j * 3 + cc));
+            worst = std::max(worst, std::abs(fast - T[static_cast<size_t>(k)](j, cc)) / T[static_cast<size_t>(k)].norm());
+          }
+      EXPECT_LT(worst, 1e-9) << "kr " << p.supportKr << ", basis " << r->basisSize();
+    }
+}
+
 TEST(Objectives, NoiseFreeRecordsFitExactlyAtTheTruth) {
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
