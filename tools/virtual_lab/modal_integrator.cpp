@@ -17,16 +17,27 @@ ModalIntegrator::ModalIntegrator(const TruthModel& t, double h, const Eigen::Vec
   p11_.resize(n), p12_.resize(n), p21_.resize(n), p22_.resize(n);
   g1u_.resize(n), g1v_.resize(n), g2u_.resize(n), g2v_.resize(n);
   for (Eigen::Index k = 0; k < n; ++k) {
+    // In the balanced state (omega q, q'): A = [[0, omega], [-omega, -c]] is nearly normal.
+    // In (q, q') its off-diagonal entries h and omega^2 h differ by up to 1e20 on the fine
+    // mesh, and the exponential's scaling and squaring then loses everything for the stiff
+    // overdamped modes (mesh_refinement 8: |Phi| ~ 1e46, NaN records; the default mesh:
+    // entries of the highest modes 75% wrong, the in-band modes' 5e-11).
+    const double s = std::sqrt(w2_[k]);
     Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-    a(0, 1) = h;
-    a(1, 0) = -w2_[k] * h;
+    a(0, 1) = s * h;
+    a(1, 0) = -s * h;
     a(1, 1) = -c_[k] * h;
     a(1, 2) = h;  // b h with b = [0, 1]
     a(2, 3) = 1.0;
     const Eigen::Matrix4d e = a.exp();
-    p11_[k] = e(0, 0), p12_[k] = e(0, 1), p21_[k] = e(1, 0), p22_[k] = e(1, 1);
-    g1u_[k] = e(0, 2), g1v_[k] = e(1, 2), g2u_[k] = e(0, 3), g2v_[k] = e(1, 3);
-    if (!e.allFinite()) throw NumericalError("virtual lab: mode " + std::to_string(k + 1) + " cannot be discretised");
+    // Back to (q, q'): Phi = D^-1 Phi~ D, G = D^-1 G~ with D = diag(omega, 1).
+    p11_[k] = e(0, 0), p12_[k] = e(0, 1) / s, p21_[k] = e(1, 0) * s, p22_[k] = e(1, 1);
+    g1u_[k] = e(0, 2) / s, g1v_[k] = e(1, 2), g2u_[k] = e(0, 3) / s, g2v_[k] = e(1, 3);
+    // A damped mode decays: both eigenvalues of Phi~ inside the unit circle.
+    const double tr = e(0, 0) + e(1, 1), det = e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0);
+    if (!e.allFinite() || !(std::abs(det) <= 1.0 + 1e-9 && std::abs(tr) <= 1.0 + det + 1e-9))
+      throw NumericalError("virtual lab: mode " + std::to_string(k + 1) + " (" + std::to_string(s) +
+                           " rad/s) cannot be discretised at the step " + std::to_string(h) + " s");
   }
   load_ = (t.phi.transpose() * load).array();
   for (const FrictionPivot& p : friction_) {

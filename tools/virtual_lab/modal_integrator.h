@@ -2,7 +2,9 @@
 // Time integration of the truth model in modal coordinates, q_k'' + c_k q_k' + w_k^2 q_k =
 // phi_k^T B F(t), with the exact discretisation of each mode for a first-order-hold
 // (piecewise-linear) input: x_{n+1} = Phi x_n + G1 f_n + G2 (f_{n+1} - f_n), Phi, G1, G2
-// from the exponential of the augmented matrix [[A h, b h, 0], [0, 0, 1], [0, 0, 0]].
+// from the exponential of the augmented matrix [[A h, b h, 0], [0, 0, 1], [0, 0, 0]],
+// taken in the balanced state (omega q, q') so that the stiff overdamped modes of a fine
+// mesh stay accurate; a mode whose discrete map would not decay is refused.
 // No truncation (every mode is kept) and no step-size error for a piecewise-linear force
 // sampled on the step grid; overdamped high modes are handled like the others.
 //

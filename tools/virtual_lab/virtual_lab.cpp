@@ -93,6 +93,7 @@ Eigen::MatrixXd VirtualLab::simulateSampled(const Eigen::VectorXd& f, double h, 
     rows.push_back({o.row, o.spec.derivative});
   }
   const Eigen::MatrixXd yFine = integ.run(f, rows);
+  if (!yFine.allFinite()) throw NumericalError("virtual lab: the simulated responses are not finite");
   Eigen::MatrixXd out(static_cast<Eigen::Index>(channels.size()), points);
   const SensorDynamicsEffect* sd = case_.effects.sensorDynamics ? &*case_.effects.sensorDynamics : nullptr;
   for (std::size_t i = 0; i < channels.size(); ++i) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <iostream>
 #include <numbers>
 
 #include "support/expect_close.h"
@@ -95,38 +97,59 @@ TEST(VlabAnalytic, DefaultRigDocumentedNumbers) {
 // for a triangular pulse (0 -> 1 N over 10 steps, back to 0 over 10 more): the pulse is
 // piecewise linear on the step grid, which the first-order-hold discretisation
 // represents exactly, so displacement, velocity and acceleration must agree to rounding,
-// during the pulse and in the free decay after it (measured: 1.2e-8 of the peak after
-// 450 periods, the matrix exponential's rounding accumulated as phase; a step-size error
-// would be of order (w h)^2 / 12 = 1e-3).
+// during the pulse and in the free decay after it. Two modes: one in the band (300 Hz,
+// zeta 0.2%; measured 3e-13 of the peak after 450 periods (1.2e-8 before the balanced
+// discretisation); a step-size error would be of order (w h)^2 / 12 = 1e-3) and one of
+// the stiff, overdamped modes that a fine mesh with Rayleigh damping has (w = 1.55e8
+// rad/s, c = alpha + beta w^2 = 4.8e10 /s, at the impact records' step; measured 8e-9;
+// before, its Phi came out ~1e16 and the records NaN).
 TEST(VlabAnalytic, ModalIntegratorIsExactForAPiecewiseLinearForce) {
-  const double w = 2 * std::numbers::pi * 300.0, c = 2 * 0.002 * w, h = 1.0 / 16000.0, t1 = 10 * h;
-  TruthModel t;
-  t.omega = Eigen::VectorXd::Constant(1, w);
-  t.modalC = Eigen::VectorXd::Constant(1, c);
-  t.phi = Eigen::MatrixXd::Identity(1, 1);
-  const ModalIntegrator integ(t, h, Eigen::VectorXd::Ones(1));
-  // Response from rest to the ramp f = tau (tau >= 0): particular part + free vibration.
-  const double s = c / 2, wd = std::sqrt(w * w - s * s), A = c / (w * w * w * w), B = (s * A - 1 / (w * w)) / wd;
-  auto ramp = [&](double tau, int d) {
-    if (tau < 0) return 0.0;
-    const double e = std::exp(-s * tau), co = std::cos(wd * tau), si = std::sin(wd * tau);
-    const double x = tau / (w * w) - A + e * (A * co + B * si);
-    const double v = 1 / (w * w) + e * ((-s * A + wd * B) * co + (-s * B - wd * A) * si);
-    return d == 0 ? x : d == 1 ? v : tau - c * v - w * w * x;
+  using cd = std::complex<double>;
+  struct Mode {
+    double w, c, h, tol;
   };
-  auto exact = [&](double tau, int d) { return (ramp(tau, d) - 2 * ramp(tau - t1, d) + ramp(tau - 2 * t1, d)) / t1; };
-  const int n = 4000;  // 0.25 s, 450 periods
-  Eigen::VectorXd f(n);
-  for (int i = 0; i < n; ++i) f[i] = exact(i * h, 2) + c * exact(i * h, 1) + w * w * exact(i * h, 0);  // the pulse itself
-  const Eigen::RowVectorXd one = Eigen::RowVectorXd::Ones(1);
-  const Eigen::MatrixXd y = integ.run(f, {{one, Derivative::Displacement}, {one, Derivative::Velocity}, {one, Derivative::Acceleration}});
-  for (int d = 0; d < 3; ++d) {
-    double worst = 0.0, peak = 0.0;
-    for (int i = 0; i < n; ++i) {
-      worst = std::max(worst, std::abs(y(d, i) - exact(i * h, d)));
-      peak = std::max(peak, std::abs(exact(i * h, d)));
+  const double w300 = 2 * std::numbers::pi * 300.0;
+  for (const Mode& md : {Mode{w300, 2 * 0.002 * w300, 1.0 / 16000.0, 1e-11},
+                         Mode{1.5543e8, 4.8318e10, 1.0 / 8000.0, 1e-7}}) {
+    const double w = md.w, c = md.c, h = md.h, t1 = 10 * h;
+    TruthModel t;
+    t.omega = Eigen::VectorXd::Constant(1, w);
+    t.modalC = Eigen::VectorXd::Constant(1, c);
+    t.phi = Eigen::MatrixXd::Identity(1, 1);
+    const ModalIntegrator integ(t, h, Eigen::VectorXd::Ones(1));
+    // Response from rest to the ramp f = tau (tau >= 0): t/w^2 - c/w^4 + C1 e^(l1 t) +
+    // C2 e^(l2 t), the roots l1, l2 of l^2 + c l + w^2 (complex or real), x(0) = x'(0) = 0.
+    const cd disc = std::sqrt(cd(c * c / 4 - w * w)), l2 = -c / 2 - disc, l1 = w * w / l2;
+    const cd C1 = (-1 / (w * w) - l2 * c / (w * w * w * w)) / (l1 - l2), C2 = c / (w * w * w * w) - C1;
+    auto ramp = [&](double tau, int d) {
+      if (tau < 0) return 0.0;
+      const cd e1 = std::exp(l1 * tau), e2 = std::exp(l2 * tau);
+      const double x = tau / (w * w) - c / (w * w * w * w) + (C1 * e1 + C2 * e2).real();
+      const double v = 1 / (w * w) + (l1 * C1 * e1 + l2 * C2 * e2).real();
+      const double a = (l1 * l1 * C1 * e1 + l2 * l2 * C2 * e2).real();
+      return d == 0 ? x : d == 1 ? v : a;
+    };
+    auto exact = [&](double tau, int d) { return (ramp(tau, d) - 2 * ramp(tau - t1, d) + ramp(tau - 2 * t1, d)) / t1; };
+    auto pulse = [&](double tau) { return std::max(0.0, 1.0 - std::abs(tau - t1) / t1); };
+    const int n = 4000;
+    Eigen::VectorXd f(n);
+    for (int i = 0; i < n; ++i) f[i] = pulse(i * h);
+    const Eigen::RowVectorXd one = Eigen::RowVectorXd::Ones(1);
+    const Eigen::MatrixXd y =
+        integ.run(f, {{one, Derivative::Displacement}, {one, Derivative::Velocity}, {one, Derivative::Acceleration}});
+    for (int d = 0; d < 3; ++d) {
+      double worst = 0.0, peak = 0.0;
+      for (int i = 0; i < n; ++i) {
+        worst = std::max(worst, std::abs(y(d, i) - exact(i * h, d)));
+        peak = std::max(peak, std::abs(exact(i * h, d)));
+      }
+      // The acceleration, f - c q' - w^2 q, is measured against the force (unit modal
+      // mass): the stiff mode's is ~1e-14 N of a 1 N pulse, all cancellation.
+      if (d == 2) peak = std::max(peak, f.cwiseAbs().maxCoeff());
+      EXPECT_LT(worst, md.tol * peak) << "w " << w << " derivative " << d;
+      std::cout << "single mode w = " << w << " rad/s, c = " << c << " /s: derivative " << d << " error " << worst / peak
+                << " of the peak\n";
     }
-    EXPECT_LT(worst, 1e-7 * peak) << "derivative " << d;
   }
 }
 
