@@ -3,6 +3,7 @@
 # a window comes from the same code.
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 add_subdirectory(plot)
+add_subdirectory(report)
 add_subdirectory(cli)
 option(SPUDLAB_BUILD_GUI "Build the Qt Widgets desktop application (spudlab)" ON)
 if(SPUDLAB_BUILD_GUI)

@@ -1,0 +1,5 @@
+# spudlab-cli campaign end to end on the bundled sessions (small GA and diagnosis budgets).
+spudlab_test(campaign_cli_test SOURCES campaign_cli_test.cpp
+  LIBS spudlab_core LABELS "campaign" ENV "QT_QPA_PLATFORM=offscreen")
+add_dependencies(campaign_cli_test spudlab-cli)
+set_tests_properties(${campaign_cli_test_TESTS} PROPERTIES TIMEOUT 300)
