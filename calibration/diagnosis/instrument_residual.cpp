@@ -67,8 +67,8 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   const Eigen::Index k1 = std::min<Eigen::Index>(L - 2, static_cast<Eigen::Index>(std::floor(hiHz / df)));
   Eigen::VectorXd omega(k1 - k0 + 1);
   for (Eigen::Index k = k0; k <= k1; ++k) omega[k - k0] = 2.0 * std::numbers::pi * df * static_cast<double>(k);
-  std::vector<Eigen::MatrixXcd> T;
-  m.model->transfer(m.parameters, omega, T);
+  Eigen::MatrixXd Tre, Tim;  // lines x (outputs * 3)
+  ident::transferOnLines(m.model->poleResidue(m.parameters), omega, Tre, Tim);
   const Eigen::Index J = Y_.rows();
   // Band-limited residual time series; the measured one's segment spectra depend on the
   // band only and come from the cache.
@@ -79,8 +79,12 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
     Rb.setZero();
     for (Eigen::Index k = k0; k <= k1; ++k) {
       const double w = omega[k - k0];
+      const Eigen::Index line = k - k0;
       C sim = 0.0;
-      for (int c = 0; c < 3; ++c) sim += T[static_cast<size_t>(k - k0)](j, c) * A_(c, k) / (m.gain ? m.gain(c, w) : C(1.0));
+      for (int c = 0; c < 3; ++c) {
+        const C t(Tre(line, j * 3 + c), Tim(line, j * 3 + c));
+        sim += m.gain ? t * A_(c, k) / m.gain(c, w) : t * A_(c, k);
+      }
       if (m.gain) sim *= m.gain(3 + static_cast<int>(j), w);
       Rb[k] = Y_(j, k) - sim;
     }
