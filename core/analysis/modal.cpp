@@ -17,6 +17,19 @@ namespace {
 std::string label(const std::function<std::string(int)>& f, Eigen::Index i) {
   return f ? f(static_cast<int>(i)) : "DOF " + std::to_string(i);
 }
+// True when K has a pivot below 1e-11 of its DOF's diagonal entry in a pivoted LDL^T: a
+// mechanism's pivot is rounding (~eps times the diagonal), while a soft real mode of a fine
+// mesh keeps pivots of order (h / L)^3 of the element stiffness.
+bool singularStiffness(const Eigen::MatrixXd& K) {
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(K);
+  if (ldlt.info() != Eigen::Success) return true;
+  const Eigen::VectorXd diag = ldlt.transpositionsP() * K.diagonal();
+  const Eigen::VectorXd& D = ldlt.vectorD();
+  for (Eigen::Index i = 0; i < D.size(); ++i)
+    if (!(D[i] > 1e-11 * std::abs(diag[i]))) return true;
+  return false;
+}
+
 }  // namespace
 
 ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
@@ -36,9 +49,12 @@ ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
   const Eigen::VectorXd lambda = es.eigenvalues();
   const double scale = lambda.cwiseAbs().maxCoeff();
   // The eigenvalues carry an absolute error of about eps * lambda_max, so a mode below
-  // 1e-12 lambda_max is indistinguishable from zero. A zero or negative eigenvalue is a mechanism or a
-  // buckled structure; report the DOF that moves most in that mode.
-  if (lambda[0] <= 1e-12 * scale) {
+  // 1e-12 lambda_max may be zero. A fine mesh puts a real soft mode there too (the highest
+  // element modes grow like 1/h^4: the 1:210 rig's 8.8 Hz sway mode sits at 6e-13 lambda_max
+  // with 4 mm elements), so such a mode is a mechanism only when K itself has a zero pivot.
+  // A zero or negative eigenvalue is a mechanism or a buckled structure; report the DOF that
+  // moves most in that mode.
+  if (lambda[0] <= 1e-12 * scale && (lambda[0] <= 0.0 || singularStiffness(K))) {
     Eigen::Index worst = 0;
     es.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
     std::ostringstream m;

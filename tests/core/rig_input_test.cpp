@@ -79,6 +79,22 @@ TEST(RigInput, UnknownFormatVersionIsRefused) {
   EXPECT_EQ(parseError(j), "session.json: format: unsupported session format 'spudlab-session/2' (this SpudLab reads spudlab-session/1)");
 }
 
+TEST(RigInput, AFineMeshSoftModeIsNotAMechanismButAFineFreeStructureIs) {
+  // With 4 mm elements the highest element modes reach ~1e16 (rad/s)^2, so the 8.8 Hz sway
+  // mode falls below 1e-12 lambda_max; it is a real mode (K has no zero pivot) and must
+  // converge to the coarse mesh's value, while a free structure stays a mechanism.
+  RigSpec r = labRig1to210();
+  const double coarse = modalAnalysis(buildFrameModel(r)).omega[0];
+  for (double h : {0.004}) {
+    r.maxElementLength = h;
+    const double fine = modalAnalysis(buildFrameModel(r)).omega[0];
+    EXPECT_NEAR(fine / coarse, 1.0, 1e-3) << h;
+    RigSpec freeRig = r;
+    for (LegSpec& l : freeRig.legs) l.support = {0.0, 0.0, 0.0, "free"};
+    EXPECT_THROW(modalAnalysis(buildFrameModel(freeRig)), NumericalError) << h;
+  }
+}
+
 TEST(RigInput, FreeStructureIsAMechanismNotANaN) {
   RigSpec r = labRig1to210();
   for (LegSpec& l : r.legs) l.support = {0.0, 0.0, 0.0, "free"};
