@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds SpudLab and runs the main job on the bundled default session: the forward
-# analysis of the 1:210 rig (natural frequencies and the response to a random force).
+# Builds SpudLab and runs the main job: the whole campaign on the bundled demo session
+# (static fits, impact frequencies, model calibration, identification in both domains,
+# sim-to-real diagnosis) and its report in build/campaign-report/ (report.html,
+# campaign.json, figures/). Extra arguments go to `spudlab-cli campaign` (e.g. --json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-build/app/cli/spudlab-cli forward resources/sessions/default "$@"
+build/app/cli/spudlab-cli campaign resources/sessions/demo --report build/campaign-report --jobs "$(nproc)" "$@"
