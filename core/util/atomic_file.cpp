@@ -1,9 +1,12 @@
 #include "core/util/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -33,14 +36,36 @@ void writeAll(int fd, std::string_view content, const std::filesystem::path& tmp
   }
 }
 
+// Temporary files of `path` left by a writer that was killed (".<name>.tmp-<pid>-<n>" whose
+// process no longer exists): removed before the next write, so crashes do not pile up
+// hidden files in a session folder. Files of live processes (a concurrent writer) stay.
+void removeStaleTemporaries(const std::filesystem::path& dir, const std::string& name) {
+  std::string prefix = ".";
+  prefix += name;
+  prefix += ".tmp-";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string f = e.path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(f.c_str() + prefix.size(), &end, 10);
+    if (end == f.c_str() + prefix.size() || *end != '-' || pid <= 0) continue;
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::filesystem::remove(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  removeStaleTemporaries(dir, path.filename().string());
   // A unique temporary name in the same folder, so rename() stays on one file system.
   std::random_device rd;
-  const std::filesystem::path tmp =
-      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+  std::string tmpName = ".";  // appended piecewise: GCC 12 warns falsely on "." + ... (-Wrestrict)
+  tmpName += path.filename().string();
+  tmpName += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
+  const std::filesystem::path tmp = dir / tmpName;
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(sysError("cannot create", tmp));
   try {
