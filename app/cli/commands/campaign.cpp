@@ -27,6 +27,7 @@
 #include "acquisition/scope/scope_import.h"
 #include "core/session/session.h"
 #include "core/util/atomic_file.h"
+#include "core/util/content_hash.h"
 #include "core/util/error.h"
 
 namespace spud::cli {
@@ -82,16 +83,6 @@ ordered_json skipped(const std::string& name, const std::string& why) {
   return {{"name", name}, {"status", "skipped"}, {"message", why}, {"elapsed_s", 0.0}};
 }
 
-// FNV-1a 64 of the manifest's bytes: which session.json a report was made from.
-std::string contentHash(const fs::path& file) {
-  const std::string bytes = readFile(file);
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 std::string utcNow() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -119,6 +110,7 @@ void prepareReportFolder(const fs::path& dir) {
       throw InputError(dir.string(), "the report folder is not empty and holds no earlier campaign report; give a new or empty folder");
   }
   fs::create_directories(dir / "figures", ec);
+  if (!ec) fs::create_directories(dir / "checkpoints", ec);
   if (ec) throw InputError(dir.string(), "cannot create the report folder: " + ec.message());
 }
 
@@ -178,11 +170,17 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
       steps.push_back(skipped(name, "the session has no identification block or no shaker records"));
       continue;
     }
-    std::vector<std::string> a{"identify", folder, "--domain", domain, "--seed", seed, "--jobs", jobs};
+    // Finished records are checkpointed in the report folder: a campaign killed during the
+    // identification resumes there when run again with the same settings. Once the step
+    // is done its result lives in campaign.json and the checkpoint goes.
+    const fs::path checkpoint = reportDir / "checkpoints" / (name + ".json");
+    std::vector<std::string> a{"identify", folder, "--domain", domain, "--seed", seed, "--jobs", jobs, "--checkpoint", checkpoint.string()};
     a.insert(a.end(), pass.begin(), pass.end());
     for (const char* o : {"generations", "runs"})
       if (const auto v = args.option(o)) a.insert(a.end(), {std::string("--") + o, *v});
     steps.push_back(runStep(name, a, err));
+    std::error_code ec;
+    if (steps.back()["status"] == "ok") fs::remove(checkpoint, ec);
   }
   {
     std::vector<std::string> a{"diagnose", folder, "--seed", seed, "--jobs", jobs};
@@ -199,7 +197,7 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
   ordered_json doc{{"session", {{"folder", fs::absolute(s.folder).string()},
                                 {"name", s.name},
                                 {"revision", revision},
-                                {"content_hash", contentHash(s.folder / "session.json")}}},
+                                {"content_hash", contentHashHex(readFile(s.folder / "session.json"))}}},
                    {"software_version", SPUDLAB_VERSION},
                    {"started_utc", utcNow()},
                    {"options", {{"seed", std::stoll(seed)}, {"jobs", std::stoll(jobs)}}},

@@ -2,6 +2,8 @@
 // fixity (and Rayleigh damping) from the session's shaker records, record by record, in
 // the time or the frequency domain (issue 6).
 #include <chrono>
+#include <filesystem>
+#include <map>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -15,12 +17,15 @@
 #include "app/cli/commands/session_source.h"
 #include "core/identification/identify.h"
 #include "core/session/session_model.h"
+#include "core/util/atomic_file.h"
+#include "core/util/content_hash.h"
 #include "core/util/error.h"
 
 namespace spud::cli {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
@@ -100,9 +105,49 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     }
   }
   const bool progress = args.flag("progress");
+  json unk = json::array();
+  for (const auto& u : unknowns) unk.push_back({{"name", u.name}, {"min", u.min}, {"max", u.max}});
+
+  // Checkpoint (--checkpoint FILE): every finished record is written at once (atomically),
+  // so a cancel, kill or power cut keeps the finished records, and the same command run
+  // again resumes with the next one. The file is only reused when it was made from the
+  // same session.json bytes with the same settings: anything else is refused, never mixed.
+  const std::optional<std::string> checkpoint = args.option("checkpoint");
+  const json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
+                      {"domain", domain},
+                      {"optimizer", optimizer},
+                      {"seed", opt.ga.seed},
+                      {"runs", opt.ga.runs},
+                      {"generations", opt.ga.generations},
+                      {"instrumental_variable", opt.objective.instrumentalVariable},
+                      {"unknowns", unk}};
+  std::map<std::string, json> done;
+  if (checkpoint && fs::exists(*checkpoint)) {
+    json c;
+    try {
+      c = json::parse(readFile(*checkpoint));
+    } catch (const json::exception& e) {
+      throw InputError(*checkpoint, std::string("the checkpoint is not valid JSON (") + e.what() + "); delete it to start afresh");
+    }
+    if (!c.contains("settings") || c["settings"] != settings || !c.contains("records") || !c["records"].is_array())
+      throw InputError(*checkpoint, "the checkpoint was made from another session.json or with other settings (domain, seed, "
+                                    "GA budget, unknowns); delete it or give another --checkpoint file");
+    for (const json& r : c["records"]) done[r.value("label", "")] = r;
+  }
   json records = json::array();
   std::vector<double> krs;
+  json resumed = json::array();
+  auto saveCheckpoint = [&] {
+    if (checkpoint) writeFileAtomically(*checkpoint, json{{"settings", settings}, {"records", records}}.dump(1) + "\n");
+  };
   for (size_t i : chosen) {
+    if (const auto it = done.find(s.dynamicTests[i].label); it != done.end()) {
+      records.push_back(it->second);
+      krs.push_back(it->second["parameters"]["support_kr"].get<double>());
+      resumed.push_back(it->first);
+      err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
+      continue;
+    }
     const ident::SubstructureRecord rec = acq::loadSubstructureRecord(s, i, plan);
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
@@ -127,14 +172,14 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
                        {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
                        {"polished", r.polished}});
+    saveCheckpoint();
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
-  json unk = json::array();
-  for (const auto& u : unknowns) unk.push_back({{"name", u.name}, {"min", u.min}, {"max", u.max}});
   json doc{{"domain", domain}, {"optimizer", optimizer}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
            {"summary", {{"support_kr", {{"mean", sum.mean}, {"std", sum.std}, {"reference", sum.reference},
                                           {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
            {"warnings", warnings}};
+  if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};
   doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.flag("json")) {
     out << doc.dump(2) << "\n";
@@ -152,8 +197,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--instrument force] [--progress] [--json]",
-     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument"}, &runIdentify});
+     "[--runs N] [--generations N] [--instrument force] [--checkpoint FILE] [--progress] [--json]",
+     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "checkpoint"},
+     &runIdentify});
 
 }  // namespace
 }  // namespace spud::cli

@@ -1,0 +1,107 @@
+// Per-record checkpoints of `identify --checkpoint FILE` (issue 10): a killed
+// identification keeps its finished records and the same command resumes after them with
+// the same results; a checkpoint of other settings or a broken one is refused, untouched.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.h"
+#include "support/expect_close.h"
+
+namespace spud {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kDemo = test::resourcePath("sessions/demo");
+const std::string kBudget = " --domain frequency --generations 3 --runs 1 --seed 4";
+
+size_t recordsIn(const fs::path& f) {
+  if (!fs::exists(f)) return 0;
+  try {
+    return json::parse(test::slurp(f))["records"].size();
+  } catch (...) {
+    ADD_FAILURE() << "a checkpoint that does not parse: " << f;
+    return 0;
+  }
+}
+
+TEST(IdentifyCheckpoint, AKilledRunResumesAfterItsFinishedRecordsWithTheSameResults) {
+  const fs::path dir = test::processTempDir("checkpoint");
+  const fs::path ckpt = dir / "kill.json", ref = dir / "reference.json";
+  fs::remove(ckpt);
+  fs::remove(ref);
+  // Reference: the three records in one go.
+  const auto full = test::runCli("identify " + kDemo + " --records F1,F2,F3" + kBudget + " --checkpoint " + ref.string() + " --json");
+  ASSERT_EQ(full.rc, 0) << full.out;
+  EXPECT_EQ(recordsIn(ref), 3u);
+
+  // Kill -9 once the first record is in the checkpoint.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // The CLI itself (no shell between), its output discarded.
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    const std::string cli = SPUDLAB_CLI, ck = ckpt.string();
+    ::execl(cli.c_str(), cli.c_str(), "identify", kDemo.c_str(), "--records", "F1,F2,F3", "--domain", "frequency", "--generations", "3",
+            "--runs", "1", "--seed", "4", "--checkpoint", ck.c_str(), "--json", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (recordsIn(ckpt) < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const size_t kept = recordsIn(ckpt);
+  ASSERT_GE(kept, 1u);
+  ASSERT_LT(kept, 3u) << "the run finished before it was killed: the test did not test a kill";
+
+  const auto again = test::runCli("identify " + kDemo + " --records F1,F2,F3" + kBudget + " --checkpoint " + ckpt.string() + " --json");
+  ASSERT_EQ(again.rc, 0) << again.out;
+  const json a = json::parse(again.out), b = json::parse(full.out);
+  EXPECT_EQ(a["checkpoint"]["resumed"].size(), kept);
+  ASSERT_EQ(a["records"].size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a["records"][i]["label"], b["records"][i]["label"]);
+    // Each record's search is seeded alone: resumed or not, the same numbers.
+    EXPECT_DOUBLE_EQ(a["records"][i]["parameters"]["support_kr"].get<double>(), b["records"][i]["parameters"]["support_kr"].get<double>());
+  }
+  EXPECT_DOUBLE_EQ(a["summary"]["support_kr"]["mean"].get<double>(), b["summary"]["support_kr"]["mean"].get<double>());
+}
+
+TEST(IdentifyCheckpoint, OtherSettingsOrABrokenFileAreRefusedAndLeftAsTheyWere) {
+  const fs::path dir = test::processTempDir("checkpoint");
+  const fs::path ckpt = dir / "settings.json";
+  fs::remove(ckpt);
+  ASSERT_EQ(test::runCli("identify " + kDemo + " --records F1" + kBudget + " --checkpoint " + ckpt.string() + " --json").rc, 0);
+  const std::string before = test::slurp(ckpt);
+  const auto other = test::runCli("identify " + kDemo + " --records F1 --domain frequency --generations 4 --runs 1 --seed 4 --checkpoint " +
+                                      ckpt.string(),
+                                  "&1");
+  EXPECT_EQ(other.rc, 1);
+  EXPECT_NE(other.out.find(ckpt.string()), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("other settings"), std::string::npos) << other.out;
+  EXPECT_EQ(test::slurp(ckpt), before);
+
+  { std::ofstream(ckpt) << "{\"settings\": {"; }
+  const auto broken = test::runCli("identify " + kDemo + " --records F1" + kBudget + " --checkpoint " + ckpt.string(), "&1");
+  EXPECT_EQ(broken.rc, 1);
+  EXPECT_NE(broken.out.find("not valid JSON"), std::string::npos) << broken.out;
+  EXPECT_EQ(test::slurp(ckpt), "{\"settings\": {");
+}
+
+}  // namespace
+}  // namespace spud
