@@ -43,7 +43,8 @@ std::vector<OutputSpec> internalOutputs(const Session& s, const SubstructureSens
   return out;
 }
 
-ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t index, const SubstructureSensors& plan) {
+ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t index, const SubstructureSensors& plan,
+                                                 std::vector<RecordedChannel>* recorded) {
   const DynamicTestSpec& t = s.dynamicTests.at(index);
   const std::string field = "dynamic_tests[" + std::to_string(index) + "].record";
   const std::filesystem::path path = s.resolve(t.record, field);
@@ -66,6 +67,11 @@ ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t i
   r.sampleRate = 1.0 / first.sampleInterval;
   r.interface.resize(3, n);
   for (int k = 0; k < 3; ++k) r.interface.row(k) = row(find(plan.interfaceChannel[k]).values).transpose();
+  if (recorded) {
+    recorded->clear();
+    for (int k = 0; k < 3; ++k) recorded->push_back({s.channels[plan.interfaceChannel[k]].channel, r.interface.row(k).transpose()});
+    for (int i : plan.internal) recorded->push_back({s.channels[i].channel, row(find(i).values)});
+  }
   if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
   r.internal.resize(static_cast<Eigen::Index>(plan.internal.size()), n);
   for (size_t i = 0; i < plan.internal.size(); ++i)

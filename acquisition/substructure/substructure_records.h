@@ -3,6 +3,7 @@
 // see them: which channels are the interface inputs, the internal outputs and the hull
 // force, and each record imported, conditioned and put on one time base in SI units.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/analysis/response.h"
@@ -26,8 +27,17 @@ SubstructureSensors planSubstructureSensors(const Session& s);
 // The internal sensors as model outputs (horizontal accelerations at their locations).
 std::vector<OutputSpec> internalOutputs(const Session& s, const SubstructureSensors& plan);
 
+// A substructure channel as recorded (SI, DC removed, the gyro before differentiation),
+// for checks of the raw data such as its quantisation floor.
+struct RecordedChannel {
+  std::string channel;
+  Eigen::VectorXd values;
+};
+
 // Imports dynamic_tests[index]: DC removed over the whole record, the gyro
 // differentiated spectrally to angular acceleration. Throws the importer's InputErrors.
-ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t index, const SubstructureSensors& plan);
+// `recorded` (optional) receives the interface channels, then the internal ones, as recorded.
+ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t index, const SubstructureSensors& plan,
+                                                 std::vector<RecordedChannel>* recorded = nullptr);
 
 }  // namespace spud::acq

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "acquisition/substructure/substructure_records.h"
 #include "app/cli/command_registry.h"
 #include "app/cli/commands/session_source.h"
+#include "core/dsp/quantisation.h"
 #include "core/identification/identify.h"
 #include "core/session/session_model.h"
 #include "core/util/atomic_file.h"
@@ -29,6 +31,37 @@ namespace fs = std::filesystem;
 
 json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
+}
+
+// Each channel's PSD around the substructure's in-band modes against its own quantisation
+// floor (thesis trap 3, errors in variables): where the interface inputs are only a few dB
+// above it, their noise passes through the resonance of the simulated transfer and the fit
+// answers with more damping. Warns below 20 dB on an interface channel.
+json quantisationCheck(const ident::SubstructureRecord& rec, const std::vector<acq::RecordedChannel>& recorded,
+                       const std::vector<double>& modes, const IdentificationSpec& id, json& warnings, std::ostream& err) {
+  json out = json::object();
+  const Eigen::Index first = static_cast<Eigen::Index>(std::llround(id.skipSeconds * rec.sampleRate));
+  const Eigen::Index n = std::min<Eigen::Index>(id.samples, rec.interface.cols()) - first;
+  if (modes.empty() || n < 1024) return out;
+  for (size_t c = 0; c < recorded.size(); ++c) {
+    const Eigen::VectorXd x = recorded[c].values.segment(first, n);
+    const double step = dsp::quantisationStep(recorded[c].values);
+    if (!(step > 0.0)) continue;  // not on a grid: nothing to say
+    double worst = std::numeric_limits<double>::infinity();
+    for (double fm : modes) worst = std::min(worst, dsp::snrAboveQuantisationDb(x, rec.sampleRate, step, 0.98 * fm, 1.02 * fm));
+    if (!std::isfinite(worst)) continue;
+    out[recorded[c].channel] = worst;
+    if (c < 3 && worst < 20.0) {
+      std::ostringstream m;
+      m << rec.label << ": around the substructure mode at " << std::llround(modes.front()) << " Hz the interface channel "
+        << recorded[c].channel << " is only " << std::llround(worst)
+        << " dB above its quantisation floor; the noise on the interface inputs biases the identified damping upward (and "
+           "support_kr in the time domain). Use a finer vertical range or band-pass the channel before the scope.";
+      warnings.push_back(m.str());
+      err << "warning: " << m.str() << "\n";
+    }
+  }
+  return out;
 }
 
 int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
@@ -92,6 +125,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   json warnings = json::array();
   // The excluded start must cover ~5 decay time constants of the slowest in-band mode.
   const Eigen::VectorXd f = reduced.frequenciesHz(start);
+  std::vector<double> inBandModes;
+  for (Eigen::Index k = 0; k < f.size(); ++k)
+    if (f[k] >= id.bandLowHz && f[k] <= id.bandHighHz) inBandModes.push_back(f[k]);
   for (Eigen::Index k = 0; k < f.size(); ++k) {
     const double w = 2 * M_PI * f[k];
     if (f[k] < id.bandLowHz * 0.8 || f[k] > id.bandHighHz * 1.5) continue;
@@ -148,7 +184,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
       continue;
     }
-    const ident::SubstructureRecord rec = acq::loadSubstructureRecord(s, i, plan);
+    std::vector<acq::RecordedChannel> recorded;
+    const ident::SubstructureRecord rec = acq::loadSubstructureRecord(s, i, plan, &recorded);
+    const json resolution = quantisationCheck(rec, recorded, inBandModes, id, warnings, err);
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
         json line{{"record", rec.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
@@ -171,7 +209,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     records.push_back({{"label", r.label}, {"record", s.dynamicTests[i].record}, {"parameters", paramsJson(r.parameters)},
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
                        {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
-                       {"polished", r.polished}});
+                       {"polished", r.polished}, {"quantisation_snr_db", resolution}});
     saveCheckpoint();
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);

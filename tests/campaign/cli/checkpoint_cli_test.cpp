@@ -1,6 +1,7 @@
 // Per-record checkpoints of `identify --checkpoint FILE` (issue 10): a killed
 // identification keeps its finished records and the same command resumes after them with
 // the same results; a checkpoint of other settings or a broken one is refused, untouched.
+// And identify's check of the records' quantisation floor near the substructure mode.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -80,6 +81,24 @@ TEST(IdentifyCheckpoint, AKilledRunResumesAfterItsFinishedRecordsWithTheSameResu
     EXPECT_DOUBLE_EQ(a["records"][i]["parameters"]["support_kr"].get<double>(), b["records"][i]["parameters"]["support_kr"].get<double>());
   }
   EXPECT_DOUBLE_EQ(a["summary"]["support_kr"]["mean"].get<double>(), b["summary"]["support_kr"]["mean"].get<double>());
+}
+
+TEST(IdentifyQuantisation, TheDemoInterfaceChannelsNearTheSubstructureModeAreFlagged) {
+  // The demo's 8-bit traces are scaled by the sway and leg modes: around the substructure's
+  // 448 Hz mode the interface channels stand ~14-18 dB above their quantisation floor
+  // (measured independently from the CSV with a plain DFT: CH2 13-22 dB at 440-451 Hz).
+  const auto r = test::runCli("identify " + kDemo + " --records F1" + kBudget + " --json");
+  ASSERT_EQ(r.rc, 0);
+  const json doc = json::parse(r.out);
+  const json& q = doc["records"][0]["quantisation_snr_db"];
+  for (const char* ch : {"CH2", "CH3", "CH4", "CH5", "CH6"}) {
+    ASSERT_TRUE(q.contains(ch)) << q;
+    EXPECT_GT(q[ch].get<double>(), 5.0) << ch;
+    EXPECT_LT(q[ch].get<double>(), 35.0) << ch;
+  }
+  bool warned = false;
+  for (const auto& w : doc["warnings"]) warned |= w.get<std::string>().find("quantisation floor") != std::string::npos;
+  EXPECT_TRUE(warned) << doc["warnings"];
 }
 
 TEST(IdentifyCheckpoint, OtherSettingsOrABrokenFileAreRefusedAndLeftAsTheyWere) {
