@@ -16,6 +16,7 @@
 
 #include "app/gui/excitation_page.h"
 #include "app/gui/import_page.h"
+#include "app/gui/campaign_page.h"
 #include "app/gui/modes_page.h"
 #include "app/gui/recent_sessions.h"
 #include "app/gui/rig_page.h"
@@ -38,6 +39,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   excitationPage_ = new ExcitationPage(doc_);
   importPage_ = new ImportPage(doc_);
   modesPage_ = new ModesPage(doc_);
+  campaignPage_ = new CampaignPage(doc_);
 
   nav_ = new QListWidget;
   nav_->setObjectName("pageList");
@@ -47,7 +49,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                                 {rigPage_, tr("Rig")},
                                                 {excitationPage_, tr("Excitation")},
                                                 {importPage_, tr("Import")},
-                                                {modesPage_, tr("Modes")}};
+                                                {modesPage_, tr("Modes")},
+                                                {campaignPage_, tr("Campaign")}};
   for (const auto& [w, name] : pages) {
     w->setObjectName(name.toLower() + "Page");
     stack_->addWidget(w);

@@ -1,5 +1,5 @@
 #pragma once
-// The main window: a list of pages on the left (Session, Rig, Excitation, Import, Modes)
+// The main window: a list of pages on the left (Session, Rig, Excitation, Import, Modes, Campaign)
 // and the current page on the right, the File and Edit menus (New, Open, Save, Save As,
 // recent sessions, Undo, Redo) and the status bar. The window only wires pages to the
 // SessionDocument; each page is its own class and file.
@@ -12,6 +12,7 @@ class QStackedWidget;
 
 namespace spud::gui {
 
+class CampaignPage;
 class ExcitationPage;
 class ImportPage;
 class ModesPage;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   ExcitationPage* excitationPage() const { return excitationPage_; }
   ImportPage* importPage() const { return importPage_; }
   ModesPage* modesPage() const { return modesPage_; }
+  CampaignPage* campaignPage() const { return campaignPage_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -65,6 +67,7 @@ class MainWindow : public QMainWindow {
   ExcitationPage* excitationPage_;
   ImportPage* importPage_;
   ModesPage* modesPage_;
+  CampaignPage* campaignPage_;
   QMenu* recentMenu_ = nullptr;
   bool interactive_ = true;
   QString lastError_;

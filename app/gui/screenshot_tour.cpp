@@ -1,5 +1,6 @@
 #include "app/gui/screenshot_tour.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QGuiApplication>
 #include <QPixmap>
@@ -8,6 +9,9 @@
 #include <QWindow>
 
 #include "app/gui/background_job.h"
+#include <QCoreApplication>
+
+#include "app/gui/campaign_page.h"
 #include "app/gui/excitation_page.h"
 #include "app/gui/import_page.h"
 #include "app/gui/main_window.h"
@@ -22,6 +26,7 @@ void ScreenshotTour::start() {
   QDir().mkpath(out_);
   connect(w_->excitationPage(), &ExcitationPage::generationFinished, this, [this] { QTimer::singleShot(300, this, &ScreenshotTour::step); });
   connect(w_->importPage(), &ImportPage::imported, this, [this] { QTimer::singleShot(300, this, &ScreenshotTour::step); });
+  connect(w_->campaignPage(), &CampaignPage::finished, this, [this] { QTimer::singleShot(500, this, &ScreenshotTour::step); });
   connect(w_->importPage(), &ImportPage::importFailed, this, [this] { QTimer::singleShot(300, this, &ScreenshotTour::step); });
   QTimer::singleShot(800, this, &ScreenshotTour::step);
 }
@@ -66,6 +71,17 @@ void ScreenshotTour::step() {
     case 5:
       w_->showPage(4);
       QTimer::singleShot(500, this, [this] { shoot("modes"); step(); });
+      break;
+    case 6:
+      // A quick campaign (a few seconds) so that the page shows its steps and the report.
+      w_->showPage(5);
+      w_->campaignPage()->setQuickRun(true);
+      w_->campaignPage()->setReportFolder(QDir::temp().filePath("spudlab-tour-report-" + QString::number(QCoreApplication::applicationPid())));
+      if (!w_->campaignPage()->start()) step();  // else continues on finished
+      break;
+    case 7:
+      shoot("campaign");
+      step();
       break;
     default:
       emit done(0);

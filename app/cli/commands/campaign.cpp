@@ -99,15 +99,21 @@ void ensureGuiApplication() {
   static QGuiApplication app(argc, argv);
 }
 
-// The report folder: created, or an earlier campaign report (campaign.json present), or
-// empty; anything else is refused so that a typo cannot scatter files into a data folder.
+// The report folder: created, or empty, or one that holds only what a campaign writes
+// (an earlier report, or one a killed campaign left half made, with its checkpoints);
+// anything else is refused so that a typo cannot scatter files into a data folder.
 void prepareReportFolder(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "--report must be a folder, and this is a file");
-    const bool empty = fs::directory_iterator(dir, ec) == fs::directory_iterator();
-    if (!empty && !fs::exists(dir / "campaign.json"))
-      throw InputError(dir.string(), "the report folder is not empty and holds no earlier campaign report; give a new or empty folder");
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      const bool ours = n == "campaign.json" || n == "report.html" || n == "figures" || n == "checkpoints" ||
+                        n.rfind(".campaign.json.tmp-", 0) == 0 || n.rfind(".report.html.tmp-", 0) == 0;
+      if (!ours)
+        throw InputError(dir.string(), "the report folder is not empty and holds more than a campaign report ('" + n +
+                                           "'); give a new or empty folder");
+    }
   }
   fs::create_directories(dir / "figures", ec);
   if (!ec) fs::create_directories(dir / "checkpoints", ec);

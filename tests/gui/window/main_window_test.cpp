@@ -4,6 +4,9 @@
 // their pages; Save As writes a session that reads back.
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTextBrowser>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -12,6 +15,7 @@
 #include <QTest>
 
 #include "app/gui/background_job.h"
+#include "app/gui/campaign_page.h"
 #include "app/gui/excitation_page.h"
 #include "app/gui/import_page.h"
 #include "app/gui/main_window.h"
@@ -44,7 +48,7 @@ class MainWindowTest : public QObject {
     QVERIFY(!w.document()->isModified());
     w.resize(1200, 800);
     w.show();
-    QCOMPARE(w.pageNames(), QStringList({"Session", "Rig", "Excitation", "Import", "Modes"}));
+    QCOMPARE(w.pageNames(), QStringList({"Session", "Rig", "Excitation", "Import", "Modes", "Campaign"}));
     for (int i = 0; i < w.pageCount(); ++i) {
       w.showPage(i);
       QCOMPARE(w.currentPage(), i);
@@ -128,6 +132,40 @@ class MainWindowTest : public QObject {
     w.importPage()->openFile("/nonexistent/file.csv");
     QVERIFY(failed.wait(20000));
     QVERIFY(failed.first().first().toString().contains("file.csv"));
+  }
+
+  void campaignRunsOnTheDemoShowsTheReportAndCancelsWithinASecond() {
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY2(w.openSession(QString(SPUDLAB_RESOURCE_DIR) + "/sessions/demo"), qPrintable(w.lastError()));
+    spud::gui::CampaignPage* page = w.campaignPage();
+    page->setCliPath(SPUDLAB_CLI);
+    QTemporaryDir tmp;
+    page->setReportFolder(tmp.filePath("report"));
+    page->setQuickRun(true);
+    // Cancel: the child process is gone within a second.
+    QVERIFY2(page->start(), qPrintable(page->statusText()));
+    QTRY_VERIFY_WITH_TIMEOUT(page->steps()->item(0)->text().contains("running") || page->steps()->item(1)->text().contains("running"), 10000);
+    QElapsedTimer t;
+    t.start();
+    page->cancel();
+    QTRY_VERIFY_WITH_TIMEOUT(!page->running(), 1000);
+    QVERIFY(t.elapsed() < 1000);
+    QVERIFY(page->statusText().contains("Cancelled"));
+    // A whole (quick) run: every step ok, the verdict and the report shown.
+    QSignalSpy done(page, &spud::gui::CampaignPage::finished);
+    QVERIFY(page->start());
+    QVERIFY(done.wait(240000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), true);
+    for (int i = 0; i < page->steps()->count(); ++i) QVERIFY2(page->steps()->item(i)->text().endsWith(": ok"), qPrintable(page->steps()->item(i)->text()));
+    QVERIFY(page->report()->toPlainText().contains("leg_hull_joint"));
+    QVERIFY(QFile::exists(tmp.filePath("report/report.html")));
+    // An unsaved edit is refused: the campaign runs on the session on disk.
+    spud::RigSpec rig = w.document()->session().rig;
+    rig.hull.mass *= 1.01;
+    w.document()->setRig(rig, "hull mass");
+    QVERIFY(!page->start());
+    QVERIFY(page->statusText().contains("Save the session first"));
   }
 
   void saveAsWritesASessionThatReadsBack() {
