@@ -44,6 +44,10 @@ if(SPUDLAB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Nothing here reads errno after a math call; without this flag GCC keeps std::sqrt scalar
+# (a call to set errno for negative arguments) and the vectorised loops of the fitness
+# evaluations stay scalar. Results are unchanged: IEEE sqrt is the same instruction.
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

@@ -245,6 +245,7 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
       const double* mr = t.syyR + (j * no + l) * L + k0;
       const double* mi = t.syyI + (j * no + l) * L + k0;
       const double w = t.weight[l * no + j];
+      double r[kLineChunk];
       for (Eigen::Index k = 0; k < n; ++k) {
         double sr = 0.0, si = 0.0;  // S^sim_jl = sum_d U_jd conj(T_ld)
         for (int d = 0; d < 3; ++d) {
@@ -253,10 +254,13 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
           sr += u * a + v * b;
           si += v * a - u * b;
         }
-        const double dr = mr[k] - sr, di = mi[k] - si, r = std::sqrt(dr * dr + di * di) * w;
-        acc[k] += r;
-        if (residuals) residuals[(k0 + k) * pairs + pair] = r;
+        const double dr = mr[k] - sr, di = mi[k] - si;
+        r[k] = std::sqrt(dr * dr + di * di) * w;
+        acc[k] += r[k];
       }
+      // Apart from the loop above, which a conditional scattered store kept scalar.
+      if (residuals)
+        for (Eigen::Index k = 0; k < n; ++k) residuals[(k0 + k) * pairs + pair] = r[k];
     }
 }
 

@@ -46,7 +46,10 @@ std::string quoteArg(const std::string& a) {
 
 std::string commandLine(const std::vector<std::string>& argv) {
   std::string s = "spudlab-cli";
-  for (const auto& a : argv) s += " " + quoteArg(a);
+  for (const auto& a : argv) {
+    s += ' ';
+    s += quoteArg(a);
+  }
   return s;
 }
 

@@ -15,7 +15,7 @@
 namespace spud::cli {
 namespace {
 
-int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& err) {
+int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& /*err*/) {
   const auto t0 = std::chrono::steady_clock::now();
   if (args.positionals().size() != 1) throw UsageError{"give one session folder"};
   const Session s = readSession(args.positionals()[0]);
