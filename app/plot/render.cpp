@@ -1,6 +1,7 @@
 #include "app/plot/render.h"
 
 #include <QBuffer>
+#include <QGuiApplication>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <algorithm>
@@ -17,6 +18,15 @@ QSize effective(const Figure& f, QSize s) { return s.isValid() && !s.isEmpty() ?
 
 
 }  // namespace
+
+void ensureOffscreenGuiApplication() {
+  if (QGuiApplication::instance()) return;
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "spudlab-cli";
+  static char* argv[] = {name, nullptr};
+  static QGuiApplication app(argc, argv);
+}
 
 QImage renderImage(const Figure& figure, QSize size, double dpr) {
   size = effective(figure, size);

@@ -10,6 +10,10 @@
 
 namespace spud::plot {
 
+// Text rendering needs a QGuiApplication. A headless caller (the CLI) that has none gets
+// one on the offscreen platform, so no display is needed; an existing one is kept.
+void ensureOffscreenGuiApplication();
+
 // The figure drawn on a white image of `size` logical px (figure.preferredSize() when
 // empty) at `devicePixelRatio` (2 for a high-DPI copy: twice the pixels, same layout).
 QImage renderImage(const Figure& figure, QSize size = {}, double devicePixelRatio = 1.0);

@@ -13,7 +13,6 @@
 #include <iostream>
 #include <sstream>
 
-#include <QGuiApplication>
 #include <nlohmann/json.hpp>
 
 #include "app/cli/command_registry.h"
@@ -91,15 +90,6 @@ std::string utcNow() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
-}
-
-void ensureGuiApplication() {
-  if (QGuiApplication::instance()) return;
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "spudlab-cli";
-  static char* argv[] = {name, nullptr};
-  static QGuiApplication app(argc, argv);
 }
 
 // The report folder: created, or empty, or one that holds only what a campaign writes
@@ -216,7 +206,7 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
 
   // Figures: the application's own plots (same code as the GUI) plus the campaign's.
   err << "campaign: figures ...\n";
-  ensureGuiApplication();
+  plot::ensureOffscreenGuiApplication();
   std::vector<report::ReportFigure> figures;
   auto add = [&](const std::string& file, const std::string& caption, const std::function<plot::FigurePtr()>& make) {
     try {

@@ -7,7 +7,6 @@
 //               dynamic test's excitation)
 //   scope       time plots of all channels of a scope CSV (--record FILE, else the
 //               session's first dynamic test's record), clipping highlighted
-#include <QGuiApplication>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,17 +27,6 @@ namespace spud::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Text rendering needs a QGuiApplication; the CLI never opens a window, so it always
-// uses the offscreen platform (no display needed).
-void ensureGuiApplication() {
-  if (QGuiApplication::instance()) return;
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "spudlab-cli";
-  static char* argv[] = {name, nullptr};
-  static QGuiApplication app(argc, argv);
-}
 
 fs::path sessionFile(const Session& s, const std::optional<std::string>& given, bool excitation) {
   if (given) return *given;
@@ -62,7 +50,7 @@ int runPlot(const CliArgs& args, std::ostream& out, std::ostream& err) {
   if (const auto rig = args.option("rig")) rest.insert(rest.end(), {"--rig", *rig});
   const Session s = loadSessionOrRig(CliArgs(rest, {}, {"rig"}));
 
-  ensureGuiApplication();
+  plot::ensureOffscreenGuiApplication();
   plot::FigurePtr fig;
   if (kind == "rig") {
     fig = plot::makeRigFigure(s);
