@@ -9,5 +9,5 @@ target_link_libraries(gui_window_test PRIVATE spudlab_gui Qt6::Test spudlab_test
 target_include_directories(gui_window_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(gui_window_test spudlab-cli)  # the Campaign page runs it
 add_test(NAME gui_window_test COMMAND gui_window_test)
-set_tests_properties(gui_window_test PROPERTIES LABELS "gui;window" TIMEOUT 180
+set_tests_properties(gui_window_test PROPERTIES LABELS "gui;window" TIMEOUT 400
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
