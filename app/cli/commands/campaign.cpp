@@ -159,9 +159,8 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
   else
     steps.push_back(skipped("model_calibration", "no static sway table and no impact test to calibrate against"));
 
-  std::vector<std::string> pass;  // options handed on to identify / diagnose
-  for (const char* o : {"records"})
-    if (const auto v = args.option(o)) pass.insert(pass.end(), {std::string("--") + o, *v});
+  std::vector<std::string> pass;  // handed on to identify and diagnose
+  if (const auto v = args.option("records")) pass = {"--records", *v};
   const bool dynamic = s.identification && !s.dynamicTests.empty();
   for (const char* domain : {"time", "frequency"}) {
     const std::string name = std::string("identification_") + domain;
