@@ -174,21 +174,20 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   // Lines x entries (row-major block entries r * cols + c), each entry contiguous over
   // the band lines for the vectorised evaluation.
   const Eigen::Index L = kHi - kLo + 1;
-  saa_ = Eigen::MatrixXcd(L, 9);
-  syy_ = Eigen::MatrixXcd(L, no * no);
+  Eigen::MatrixXcd saa(L, 9), syy(L, no * no);
   if (iv) saf_ = Eigen::MatrixXcd(L, 3), syf_ = Eigen::MatrixXcd(L, no);
   for (Eigen::Index k = kLo; k <= kHi; ++k) {
     const Eigen::MatrixXcd& m = S[static_cast<size_t>(k - a)];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) saa_(k - kLo, r * 3 + c) = m(r, c);
+      for (int c = 0; c < 3; ++c) saa(k - kLo, r * 3 + c) = m(r, c);
     for (Eigen::Index r = 0; r < no; ++r)
-      for (Eigen::Index c = 0; c < no; ++c) syy_(k - kLo, r * no + c) = m(3 + r, 3 + c);
+      for (Eigen::Index c = 0; c < no; ++c) syy(k - kLo, r * no + c) = m(3 + r, 3 + c);
     if (iv) {
       for (int r = 0; r < 3; ++r) saf_(k - kLo, r) = m(r, nc - 1);
       for (Eigen::Index r = 0; r < no; ++r) syf_(k - kLo, r) = m(3 + r, nc - 1);
     }
   }
-  saaRe_ = saa_.real(), saaIm_ = saa_.imag(), syyRe_ = syy_.real(), syyIm_ = syy_.imag();
+  saaRe_ = saa.real(), saaIm_ = saa.imag(), syyRe_ = syy.real(), syyIm_ = syy.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
   Eigen::VectorXd ms(no);
@@ -323,7 +322,8 @@ Eigen::MatrixXd FrequencyDomainObjective::simulatedPsd(const SubstructureParamet
       std::complex<double> s = 0.0;
       for (int c = 0; c < 3; ++c)
         for (int d = 0; d < 3; ++d)
-          s += std::complex<double>(Tre(k, j * 3 + c), Tim(k, j * 3 + c)) * saa_(k, c * 3 + d) *
+          s += std::complex<double>(Tre(k, j * 3 + c), Tim(k, j * 3 + c)) *
+               std::complex<double>(saaRe_(k, c * 3 + d), saaIm_(k, c * 3 + d)) *
                std::complex<double>(Tre(k, j * 3 + d), -Tim(k, j * 3 + d));
       out(j, k) = s.real();
     }

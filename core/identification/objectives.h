@@ -78,8 +78,8 @@ class FrequencyDomainObjective {
   // Band lines x block entries (row-major r * cols + c): interface (3 x 3) and output
   // (outputs x outputs) cross-PSD, real and imaginary parts apart for the vectorised sum;
   // with the force (IV form): S_af (3) and S_yf (outputs).
-  Eigen::MatrixXcd saa_, syy_, saf_, syf_;
   Eigen::MatrixXd saaRe_, saaIm_, syyRe_, syyIm_;
+  Eigen::MatrixXcd saf_, syf_;
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
   Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])
 };

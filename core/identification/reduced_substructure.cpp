@@ -193,7 +193,8 @@ PoleResidueTransfer ReducedSubstructure::poleResidue(const SubstructureParameter
   // Psi = -K_red^-1 K_rj from the mass-normalised modes: K_red^-1 = phi Lambda^-1 phi^T.
   const Eigen::MatrixXd psi = -m.phi * (m.lambda.cwiseInverse().asDiagonal() * (m.phi.transpose() * KrjCb_));
   PoleResidueTransfer t;
-  t.direct = outJ_ + outR_ * psi;
+  const Eigen::MatrixXd D = outJ_ + outR_ * psi;  // outputs x 3
+  t.direct = D.transpose().reshaped();             // row by row: entry output * 3 + input
   t.lambda = m.lambda;
   t.damping = (p.alpha + p.beta * m.lambda.array()).matrix();
   t.alpha = p.alpha;
@@ -270,10 +271,8 @@ void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega,
   const Eigen::Index nm = t.lambda.size(), ne = t.residues.rows(), L = omega.size();
   re.resize(L, ne);
   im.resize(L, ne);
-  Eigen::VectorXd direct(ne);
-  for (Eigen::Index e = 0; e < ne; ++e) direct[e] = t.direct(e / 3, e % 3);
-  const Eigen::MatrixXd residues = t.residues;  // column q: the mode's ne residues, contiguous
-  const double *l = t.lambda.data(), *c = t.damping.data(), *r = residues.data(), *d = direct.data();
+  // Column-major residues: column q holds the mode's ne residues contiguously.
+  const double *l = t.lambda.data(), *c = t.damping.data(), *r = t.residues.data(), *d = t.direct.data();
   Eigen::Index done = 0;
   const Eigen::Index blocks = L / 4;
   double *pr = re.data(), *pi = im.data();

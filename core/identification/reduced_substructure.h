@@ -35,7 +35,7 @@ struct SubstructureParameters {
 // (S_r phi_q)(phi_q^T (M_rr Psi + M_rj)) real and rank one. Evaluating T on many lines is
 // then one complex reciprocal per mode and line and one real matrix product (transferOnLines).
 struct PoleResidueTransfer {
-  Eigen::MatrixXd direct;     // D, outputs x 3 (interface u, v, theta)
+  Eigen::VectorXd direct;     // D, entry output * 3 + input (interface u, v, theta)
   Eigen::VectorXd lambda;     // lambda_q = omega_q^2 of the fixed-interface modes
   Eigen::VectorXd damping;    // c_q
   Eigen::MatrixXd residues;   // (outputs * 3) x modes, row output * 3 + input
