@@ -9,21 +9,11 @@
 
 #include "app/plot/bar_chart.h"
 #include "app/plot/heat_map.h"
+#include "app/report/campaign_document.h"
 
 namespace spud::report {
 
 using nlohmann::ordered_json;
-
-namespace {
-
-const ordered_json* stepResult(const ordered_json& campaign, const std::string& name) {
-  if (!campaign.contains("steps")) return nullptr;
-  for (const auto& s : campaign["steps"])
-    if (s.value("name", "") == name && s.value("status", "") == "ok" && s.contains("result")) return &s["result"];
-  return nullptr;
-}
-
-}  // namespace
 
 plot::FigurePtr makeFixityFigure(const ordered_json& campaign) {
   const std::pair<const char*, const char*> domains[] = {{"identification_time", "time domain"},

@@ -1,5 +1,7 @@
 #include "app/report/campaign_report.h"
 
+#include "app/report/campaign_document.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -45,17 +47,6 @@ std::string text(const ordered_json& j, const std::string& key) {
   return j[key].is_string() ? escapeHtml(j[key].get<std::string>()) : escapeHtml(j[key].dump());
 }
 
-const ordered_json* step(const ordered_json& c, const std::string& name) {
-  for (const auto& s : c["steps"])
-    if (s.value("name", "") == name) return &s;
-  return nullptr;
-}
-
-const ordered_json* result(const ordered_json& c, const std::string& name) {
-  const ordered_json* s = step(c, name);
-  return s && s->value("status", "") == "ok" && s->contains("result") ? &(*s)["result"] : nullptr;
-}
-
 class Table {
  public:
   explicit Table(std::ostringstream& o, std::initializer_list<const char*> head) : o_(o) {
@@ -75,7 +66,7 @@ class Table {
 };
 
 void stepNote(std::ostringstream& o, const ordered_json& c, const std::string& name) {
-  const ordered_json* s = step(c, name);
+  const ordered_json* s = findStep(c, name);
   if (!s) return;
   const std::string st = s->value("status", "");
   if (st == "skipped") o << "<p class=note>Not run: " << text(*s, "message") << "</p>\n";
@@ -93,16 +84,16 @@ void warnings(std::ostringstream& o, const ordered_json& r) {
 void staticSection(std::ostringstream& o, const ordered_json& c) {
   o << "<h2>Static tests</h2>\n<h3>Spring supports (thesis 5.2.1)</h3>\n";
   stepNote(o, c, "springs");
-  if (const ordered_json* r = result(c, "springs")) {
+  if (const ordered_json* r = stepResult(c, "springs")) {
     Table t(o, {"support", "K (N m/rad)", "standard error", "95% half-width", "lack of fit"});
     for (const auto& s : (*r)["supports"])
       t.row({text(s, "name"), num(s, "K_Nm_per_rad", "%.1f"), num(s, "std_error", "%.3g"), num(s, "ci95_half_width", "%.3g"),
              s.contains("lack_of_fit") ? text(s["lack_of_fit"], "verdict") : ""});
   }
-  if (const ordered_json* r = result(c, "springs")) warnings(o, *r);
+  if (const ordered_json* r = stepResult(c, "springs")) warnings(o, *r);
   o << "<h3>Leg sway stiffness, supports blocked (thesis 5.2.2)</h3>\n";
   stepNote(o, c, "legs");
-  if (const ordered_json* r = result(c, "legs")) {
+  if (const ordered_json* r = stepResult(c, "legs")) {
     Table t(o, {"estimate", "stiffness (N/m)", "standard error", "description"});
     for (const auto& e : (*r)["estimates"])
       t.row({text(e, "method"), num(e, "stiffness_N_per_m", "%.0f"), num(e, "std_error", "%.3g"), text(e, "description")});
@@ -113,7 +104,7 @@ void staticSection(std::ostringstream& o, const ordered_json& c) {
 void impactSection(std::ostringstream& o, const ordered_json& c) {
   o << "<h2>Impact tests</h2>\n";
   stepNote(o, c, "impact");
-  if (const ordered_json* r = result(c, "impact")) {
+  if (const ordered_json* r = stepResult(c, "impact")) {
     o << "<p>" << num(*r, "hits", "%.0f") << " hits at " << num(*r, "sample_rate_hz", "%.0f") << " S/s, resolution "
       << num(*r, "resolution_hz", "%.3g") << " Hz.</p>\n";
     Table t(o, {"mode", "frequency (Hz)", "uncertainty (Hz)", "damping ratio", "half-power damping"});
@@ -128,7 +119,7 @@ void impactSection(std::ostringstream& o, const ordered_json& c) {
 void calibrationSection(std::ostringstream& o, const ordered_json& c) {
   o << "<h2>Model calibration</h2>\n";
   stepNote(o, c, "model_calibration");
-  const ordered_json* r = result(c, "model_calibration");
+  const ordered_json* r = stepResult(c, "model_calibration");
   if (!r) return;
   if (r->value("refused", false)) {
     o << "<p class=fail>Refused: " << text(*r, "message") << "</p>\n";
@@ -153,7 +144,7 @@ void identificationSection(std::ostringstream& o, const ordered_json& c) {
                                     {"identification_frequency", "Frequency domain (eq. 4.1)"}}) {
     o << "<h3>" << title << "</h3>\n";
     stepNote(o, c, name);
-    const ordered_json* r = result(c, name);
+    const ordered_json* r = stepResult(c, name);
     if (!r) continue;
     {
       Table t(o, {"record", "support k<sub>r</sub> (N m/rad)", "SE", "&alpha; (1/s)", "&beta; (s)", "fitness", "at a bound"});
@@ -176,7 +167,7 @@ void identificationSection(std::ostringstream& o, const ordered_json& c) {
 void diagnosisSection(std::ostringstream& o, const ordered_json& c) {
   o << "<h2>Sim-to-real gap diagnosis</h2>\n";
   stepNote(o, c, "diagnosis");
-  const ordered_json* r = result(c, "diagnosis");
+  const ordered_json* r = stepResult(c, "diagnosis");
   if (!r) return;
   o << "<p class=verdict>" << text((*r)["verdict"], "sentence") << "</p>\n";
   {

@@ -21,6 +21,7 @@
 #include "app/plot/frf_figure.h"
 #include "app/plot/scope_figure.h"
 #include "app/plot/excitation_figure.h"
+#include "app/report/campaign_document.h"
 #include "app/report/campaign_figures.h"
 #include "app/report/campaign_report.h"
 #include "acquisition/scope/scope_import.h"
@@ -113,16 +114,11 @@ void prepareReportFolder(const fs::path& dir) {
   if (ec) throw InputError(dir.string(), "cannot create the report folder: " + ec.message());
 }
 
-std::string sentence(const ordered_json& steps) {
-  std::ostringstream s;
-  for (const auto& st : steps)
-    if (st.value("name", "") == "diagnosis" && st.value("status", "") == "ok")
-      return st["result"]["verdict"].value("sentence", "");
-  for (const auto& st : steps)
-    if (st.value("status", "") == "failed") {
-      s << "The " << st["name"].get<std::string>() << " step failed: " << st["message"].get<std::string>();
-      return s.str();
-    }
+std::string sentence(const ordered_json& doc) {
+  if (const ordered_json* d = report::stepResult(doc, "diagnosis")) return (*d)["verdict"].value("sentence", "");
+  for (const auto& st : doc["steps"])
+    if (st.value("status", "") == "failed")
+      return "The " + st["name"].get<std::string>() + " step failed: " + st["message"].get<std::string>();
   return "No diagnosis ran.";
 }
 
@@ -200,8 +196,8 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
                    {"started_utc", utcNow()},
                    {"options", {{"seed", std::stoll(seed)}, {"jobs", std::stoll(jobs)}}},
                    {"steps", steps},
-                   {"ok", ok},
-                   {"summary", {{"sentence", sentence(steps)}}}};
+                   {"ok", ok}};
+  doc["summary"] = {{"sentence", sentence(doc)}};
 
   // Figures: the application's own plots (same code as the GUI) plus the campaign's.
   err << "campaign: figures ...\n";
