@@ -30,24 +30,46 @@ std::string bytesOf(const fs::path& p) {
   return {std::istreambuf_iterator<char>(f), {}};
 }
 
-// Replays every file of `dir` (if it exists); returns how many.
-int replay(const fs::path& dir, Body body) {
-  int n = 0;
-  if (!fs::is_directory(dir)) return 0;
+// What a replay ran and how many inputs escaped with an exception that is not a
+// spud::Error (a broken result invariant aborts the test process inside the body).
+struct Replay {
+  int seeds = 0, findings = 0, escaped = 0;
+};
+
+// Runs every file of `dir` (if it exists) through `body`; counts them and the escapes.
+void replay(const fs::path& dir, Body body, int& count, int& escaped) {
+  if (!fs::is_directory(dir)) return;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string b = bytesOf(e.path());
-    SCOPED_TRACE(e.path().string());
-    EXPECT_NO_THROW(body(reinterpret_cast<const std::uint8_t*>(b.data()), b.size()));
-    ++n;
+    try {
+      body(reinterpret_cast<const std::uint8_t*>(b.data()), b.size());
+    } catch (const std::exception& x) {
+      ADD_FAILURE() << e.path().string() << ": " << x.what();
+      ++escaped;
+    }
+    ++count;
   }
-  return n;
 }
 
-void replayTarget(const std::string& target, Body body) {
-  const int seeds = replay(fs::path(SPUDLAB_FUZZ_CORPUS_DIR) / target, body);
-  replay(fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / target, body);
-  EXPECT_GT(seeds, 0) << "no seed corpus for " << target;
-  body(nullptr, 0);  // libFuzzer always tries the empty input first
+// The seed corpus, the kept findings and the empty input (libFuzzer tries it first).
+Replay replayTarget(const std::string& target, Body body) {
+  Replay r;
+  replay(fs::path(SPUDLAB_FUZZ_CORPUS_DIR) / target, body, r.seeds, r.escaped);
+  replay(fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / target, body, r.findings, r.escaped);
+  try {
+    body(nullptr, 0);
+  } catch (const std::exception& x) {
+    ADD_FAILURE() << "empty input: " << x.what();
+    ++r.escaped;
+  }
+  return r;
+}
+
+// Every input of the target replays without escaping, and there is a seed corpus to replay.
+void expectClean(const std::string& target, Body body) {
+  const Replay r = replayTarget(target, body);
+  EXPECT_GT(r.seeds, 0) << "no seed corpus for " << target;
+  EXPECT_EQ(r.escaped, 0) << target << ": " << r.escaped << " of " << r.seeds + r.findings + 1 << " inputs escaped";
 }
 
 std::string input(const std::string& rel) { return (fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / rel).string(); }
@@ -64,11 +86,11 @@ std::string messageOf(F f) {
 
 }  // namespace
 
-TEST(FuzzReplay, ScopeCsv) { replayTarget("scope_csv", fuzz::runScopeCsv); }
-TEST(FuzzReplay, SessionJson) { replayTarget("session_json", fuzz::runSessionJson); }
-TEST(FuzzReplay, StaticTables) { replayTarget("static_tables", fuzz::runStaticTables); }
-TEST(FuzzReplay, Wav) { replayTarget("wav", fuzz::runWav); }
-TEST(FuzzReplay, VlabCase) { replayTarget("vlab_case", fuzz::runVlabCase); }
+TEST(FuzzReplay, ScopeCsv) { expectClean("scope_csv", fuzz::runScopeCsv); }
+TEST(FuzzReplay, SessionJson) { expectClean("session_json", fuzz::runSessionJson); }
+TEST(FuzzReplay, StaticTables) { expectClean("static_tables", fuzz::runStaticTables); }
+TEST(FuzzReplay, Wav) { expectClean("wav", fuzz::runWav); }
+TEST(FuzzReplay, VlabCase) { expectClean("vlab_case", fuzz::runVlabCase); }
 
 // fuzz_session_json: a number beyond the double range made nlohmann::json throw
 // out_of_range (not parse_error), which escaped readSession as a non-SpudLab exception.
