@@ -18,7 +18,6 @@ double& slot(SubstructureParameters& p, const std::string& name) {
   throw InputError("identification.unknowns", "unknown '" + name + "' is not supported (support_kr, alpha, beta)");
 }
 
-// Maps normalised genes u in [0, 1] to parameters.
 SubstructureParameters fromGenes(const double* u, const SubstructureParameters& start, const std::vector<Unknown>& unk) {
   SubstructureParameters p = start;
   for (size_t i = 0; i < unk.size(); ++i) slot(p, unk[i].name) = unk[i].min + u[i] * (unk[i].max - unk[i].min);
@@ -47,6 +46,11 @@ struct ResidualFunctor {
 };
 
 }  // namespace
+
+SubstructureParameters parametersFromGenes(const Eigen::VectorXd& genes, const SubstructureParameters& start,
+                                           const std::vector<Unknown>& unknowns) {
+  return fromGenes(genes.data(), start, unknowns);
+}
 
 double parameterValue(const SubstructureParameters& p, const std::string& name) {
   SubstructureParameters q = p;

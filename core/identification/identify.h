@@ -57,4 +57,9 @@ ParameterSummary summarize(const std::vector<double>& values, double reference);
 
 double parameterValue(const SubstructureParameters& p, const std::string& name);
 
+// The parameters of a GA individual: genes in [0, 1] mapped linearly onto each unknown's
+// bounds (GenerationReport::best and ::limits are in these units), the rest from `start`.
+SubstructureParameters parametersFromGenes(const Eigen::VectorXd& genes, const SubstructureParameters& start,
+                                           const std::vector<Unknown>& unknowns);
+
 }  // namespace spud::ident

@@ -4,8 +4,6 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
-#include <cmath>
-#include <limits>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -13,12 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "acquisition/substructure/substructure_records.h"
+#include "acquisition/substructure/session_identification.h"
 #include "app/cli/command_registry.h"
 #include "app/cli/commands/session_source.h"
-#include "core/dsp/quantisation.h"
 #include "core/identification/identify.h"
-#include "core/session/session_model.h"
 #include "core/util/atomic_file.h"
 #include "core/util/content_hash.h"
 #include "core/util/error.h"
@@ -33,87 +29,30 @@ json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
 }
 
-// Each channel's PSD around the substructure's in-band modes against its own quantisation
-// floor (thesis trap 3, errors in variables): where the interface inputs are only a few dB
-// above it, their noise passes through the resonance of the simulated transfer and the fit
-// answers with more damping. Warns below 20 dB on an interface channel.
-json quantisationCheck(const ident::SubstructureRecord& rec, const std::vector<acq::RecordedChannel>& recorded,
-                       const std::vector<double>& modes, const IdentificationSpec& id, json& warnings, std::ostream& err) {
-  json out = json::object();
-  const Eigen::Index first = static_cast<Eigen::Index>(std::llround(id.skipSeconds * rec.sampleRate));
-  const Eigen::Index n = std::min<Eigen::Index>(id.samples, rec.interface.cols()) - first;
-  if (modes.empty() || n < 1024) return out;
-  for (size_t c = 0; c < recorded.size(); ++c) {
-    const Eigen::VectorXd x = recorded[c].values.segment(first, n);
-    const double step = dsp::quantisationStep(recorded[c].values);
-    if (!(step > 0.0)) continue;  // not on a grid: nothing to say
-    double worst = std::numeric_limits<double>::infinity();
-    for (double fm : modes) worst = std::min(worst, dsp::snrAboveQuantisationDb(x, rec.sampleRate, step, 0.98 * fm, 1.02 * fm));
-    if (!std::isfinite(worst)) continue;
-    out[recorded[c].channel] = worst;
-    if (c < 3 && worst < 20.0) {
-      std::ostringstream m;
-      m << rec.label << ": around the substructure mode at " << std::llround(modes.front()) << " Hz the interface channel "
-        << recorded[c].channel << " is only " << std::llround(worst)
-        << " dB above its quantisation floor; the noise on the interface inputs biases the identified damping upward (and "
-           "support_kr in the time domain). Use a finer vertical range or band-pass the channel before the scope.";
-      warnings.push_back(m.str());
-      err << "warning: " << m.str() << "\n";
-    }
-  }
-  return out;
-}
-
 int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   if (args.positionals().size() != 1) throw UsageError{"give one session folder"};
   const Session s = readSession(args.positionals()[0]);
-  if (!s.identification) throw InputError("session.json", "the session has no identification block");
-  const IdentificationSpec& id = *s.identification;
-  const SubstructureSpec& ss = id.substructure;
   const std::string domain = args.option("domain", "time");
   if (domain != "time" && domain != "frequency") throw UsageError{"--domain must be time or frequency"};
   const std::string optimizer = args.option("optimizer", "ssrm");
   if (optimizer != "ssrm") throw UsageError{"--optimizer: only ssrm (SSRM over iGAMAS) is available"};
 
   // Everything is checked before any computation.
-  std::vector<ident::Unknown> unknowns;
-  for (const UnknownBounds& b : id.unknowns) unknowns.push_back({b.name, b.min, b.max});
-  ident::validateUnknowns(unknowns);
-  const acq::SubstructureSensors plan = acq::planSubstructureSensors(s);
-  const FrameModel model = buildSessionModel(s);
-  const ident::ReducedSubstructure reduced(model, ss.leg, ss.interfaceHeight, acq::internalOutputs(s, plan));
-
+  const acq::SessionIdentification setup(s);
+  const std::vector<ident::Unknown>& unknowns = setup.unknowns();
   std::set<std::string> wanted;
   if (const auto list = args.option("records")) {
     std::stringstream in(*list);
     for (std::string item; std::getline(in, item, ',');) wanted.insert(item);
   }
-  std::vector<size_t> chosen;
-  std::string labels;
-  for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
-    labels += (labels.empty() ? "" : ", ") + s.dynamicTests[i].label;
-    if (wanted.empty() || wanted.count(s.dynamicTests[i].label)) chosen.push_back(i);
-  }
-  for (const std::string& w : wanted) {
-    bool found = false;
-    for (const DynamicTestSpec& t : s.dynamicTests) found |= t.label == w;
-    if (!found) throw InputError("--records", "no shaker record labelled '" + w + "' (the session has " + (labels.empty() ? "none" : labels) + ")");
-  }
-  if (chosen.empty()) throw InputError("session.json dynamic_tests", "the session has no shaker record to identify");
+  const std::vector<size_t> chosen = setup.recordIndices(wanted);
 
-  ident::SubstructureParameters start;
-  start.supportKr = s.rig.legs[ss.leg].support.kr.value_or(0.0);
-  if (s.rig.damping.type == DampingSpec::Type::Rayleigh) start.alpha = s.rig.damping.alpha, start.beta = s.rig.damping.beta;
-  ident::IdentifyOptions opt;
-  opt.domain = domain == "time" ? ident::Domain::Time : ident::Domain::Frequency;
-  opt.objective.bandLowHz = id.bandLowHz;
-  opt.objective.bandHighHz = id.bandHighHz;
-  opt.objective.samples = id.samples;
-  opt.objective.skipSeconds = id.skipSeconds;
+  const ident::SubstructureParameters start = setup.start();
+  ident::IdentifyOptions opt = setup.options(domain == "time" ? ident::Domain::Time : ident::Domain::Frequency);
   if (const auto iv = args.option("instrument")) {
     if (*iv != "force") throw UsageError{"--instrument: only 'force' (the hull force channel) is available"};
-    if (plan.force < 0) throw InputError("session.json channels", "--instrument force needs a force channel");
+    if (acq::planSubstructureSensors(s).force < 0) throw InputError("session.json channels", "--instrument force needs a force channel");
     if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
     opt.objective.instrumentalVariable = true;
   }
@@ -123,22 +62,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   opt.ga.threads = std::max<int>(1, std::min<int>(static_cast<int>(args.integer("jobs", 1)),
                                                   static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
   json warnings = json::array();
-  // The excluded start must cover ~5 decay time constants of the slowest in-band mode.
-  const Eigen::VectorXd f = reduced.frequenciesHz(start);
-  std::vector<double> inBandModes;
-  for (Eigen::Index k = 0; k < f.size(); ++k)
-    if (f[k] >= id.bandLowHz && f[k] <= id.bandHighHz) inBandModes.push_back(f[k]);
-  for (Eigen::Index k = 0; k < f.size(); ++k) {
-    const double w = 2 * M_PI * f[k];
-    if (f[k] < id.bandLowHz * 0.8 || f[k] > id.bandHighHz * 1.5) continue;
-    const double tau = 2.0 / (start.alpha + start.beta * w * w);
-    if (id.skipSeconds < 5 * tau) {
-      std::ostringstream m;
-      m << "skip_seconds " << id.skipSeconds << " s is shorter than 5 decay time constants (" << 5 * tau
-        << " s) of the substructure mode at " << f[k] << " Hz with the rig's damping";
-      warnings.push_back(m.str());
-      err << "warning: " << m.str() << "\n";
-    }
+  for (const std::string& w : setup.setupWarnings()) {
+    warnings.push_back(w);
+    err << "warning: " << w << "\n";
   }
   const bool progress = args.flag("progress");
   json unk = json::array();
@@ -184,9 +110,14 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
       continue;
     }
-    std::vector<acq::RecordedChannel> recorded;
-    const ident::SubstructureRecord rec = acq::loadSubstructureRecord(s, i, plan, &recorded);
-    const json resolution = quantisationCheck(rec, recorded, inBandModes, id, warnings, err);
+    const acq::LoadedRecord loaded = setup.load(i);
+    const ident::SubstructureRecord& rec = loaded.record;
+    json resolution = json::object();
+    for (const auto& [channel, db] : loaded.quantisationSnrDb) resolution[channel] = db;
+    for (const std::string& w : loaded.warnings) {
+      warnings.push_back(w);
+      err << "warning: " << w << "\n";
+    }
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
         json line{{"record", rec.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
@@ -204,7 +135,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       }
       return true;
     };
-    const ident::RecordIdentification r = ident::identifyRecord(reduced, rec, start, unknowns, opt, pf);
+    const ident::RecordIdentification r = ident::identifyRecord(setup.model(), rec, start, unknowns, opt, pf);
     krs.push_back(r.parameters.supportKr);
     records.push_back({{"label", r.label}, {"record", s.dynamicTests[i].record}, {"parameters", paramsJson(r.parameters)},
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
