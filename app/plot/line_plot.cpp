@@ -114,7 +114,13 @@ void LinePlot::draw(QPainter& p, const QRectF& area) const {
     auto px = [&](std::size_t i) { return (x.log && !(s.x[i] > 0)) ? kNaN : xm(s.x[i]); };
     auto py = [&](std::size_t i) { return (y.log && !(s.y[i] > 0)) ? kNaN : ym(s.y[i]); };
     if (s.style != Series::Style::Markers) {
-      p.setPen(QPen(c, s.width, s.pen, Qt::RoundCap, Qt::RoundJoin));
+      // Bevel joins: a round join is an arc at every vertex, which made a 1000-point curve
+      // cost milliseconds to stroke (atan2 per vertex); at 1-2 px the two look alike.
+      QPen pen(c, s.width, s.pen, Qt::RoundCap, Qt::BevelJoin);
+      // Hairlines (<= 1 px) take Qt's cosmetic stroker: ~10x faster on dense oscillating
+      // records (a 200-point 400 Hz trace cost 12 ms to stroke as a 1.5 px path).
+      pen.setCosmetic(s.width <= 1.0);
+      p.setPen(pen);
       p.setBrush(Qt::NoBrush);
       for (const QPolygonF& run : decimateMinMax(n, px, py)) {
         if (run.size() == 1) p.drawPoint(run.front());

@@ -1,0 +1,338 @@
+#include "app/gui/identification_page.h"
+
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "app/gui/background_job.h"
+#include "app/gui/plot_widget.h"
+#include "app/gui/session_document.h"
+
+namespace spud::gui {
+namespace {
+
+QString duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return QString("%1 s").arg(s);
+  return QString("%1 min %2 s").arg(s / 60).arg(s % 60, 2, 10, QChar('0'));
+}
+
+QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
+  auto* b = new QSpinBox;
+  b->setRange(lo, hi);
+  b->setValue(value);
+  b->setToolTip(tip);
+  return b;
+}
+
+}  // namespace
+
+IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
+    : QWidget(parent), doc_(doc), mailbox_(std::make_shared<IdentificationProgress>()) {
+  job_ = new BackgroundJob(this);
+  timer_ = new QTimer(this);
+  timer_->setInterval(100);  // redraw at 10 Hz, whatever the search's pace
+  connect(timer_, &QTimer::timeout, this, &IdentificationPage::pollProgress);
+
+  time_ = new QCheckBox(tr("Time domain (eq. 3.5)"));
+  time_->setChecked(true);
+  time_->setToolTip(tr("Band-filtered accelerations of the internal sensors, simulated from the measured interface motion"));
+  frequency_ = new QCheckBox(tr("Frequency domain (eq. 4.1)"));
+  frequency_->setChecked(true);
+  frequency_->setToolTip(tr("PSD and cross-PSD matrices of the internal sensors on the band lines (0.122 Hz at 2 kS/s)"));
+  records_ = new QListWidget;
+  records_->setObjectName("identificationRecords");
+  records_->setToolTip(tr("Shaker records to identify, one after the other"));
+  runs_ = spin(1, 100, 15, tr("SSRM runs of iGAMAS per record (the study: 15)"));
+  generations_ = spin(1, 1000, 100, tr("Generations per run (the study: 100; 30 individuals each)"));
+  seed_ = spin(0, 1 << 30, 1, tr("Seed of the genetic search: the same seed gives the same numbers"));
+  const int cores = std::max(1, QThread::idealThreadCount());
+  jobs_ = spin(1, cores, cores, tr("Threads evaluating the population (at most the cores)"));
+  run_ = new QPushButton(tr("Identify"));
+  run_->setObjectName("runIdentification");
+  run_->setToolTip(tr("Start the identification (Ctrl+Return)"));
+  run_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("cancelIdentification");
+  cancel_->setToolTip(tr("Stop within one generation; finished records are kept (Esc)"));
+  cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
+  cancel_->setEnabled(false);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  eta_ = new QLabel;
+  status_ = new QLabel(tr("Identifies support_kr and the Rayleigh damping of the instrumented leg."));
+  status_->setWordWrap(true);
+  status_->setTextFormat(Qt::PlainText);  // core messages may hold '<'
+
+  auto* domains = new QGroupBox(tr("Domains"));
+  auto* dl = new QVBoxLayout(domains);
+  dl->addWidget(time_);
+  dl->addWidget(frequency_);
+  auto* budget = new QGroupBox(tr("Search"));
+  auto* form = new QFormLayout(budget);
+  form->addRow(tr("Runs"), runs_);
+  form->addRow(tr("Generations"), generations_);
+  form->addRow(tr("Seed"), seed_);
+  form->addRow(tr("Threads"), jobs_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  auto* left = new QVBoxLayout;
+  left->addWidget(domains);
+  left->addWidget(new QLabel(tr("Records")));
+  left->addWidget(records_, 1);
+  left->addWidget(budget);
+  left->addLayout(buttons);
+  left->addWidget(progress_);
+  left->addWidget(eta_);
+  left->addWidget(status_);
+  auto* leftBox = new QWidget;
+  leftBox->setLayout(left);
+  // A fixed width: the changing progress texts must not re-lay out (and repaint) the plots.
+  leftBox->setFixedWidth(300);
+
+  fitness_ = new PlotWidget;
+  fitness_->setObjectName("fitnessPlot");
+  fitness_->setPlaceholder(tr("Fitness per generation appears here during a run."));
+  parameters_ = new PlotWidget;
+  parameters_->setObjectName("parameterPlot");
+  parameters_->setPlaceholder(tr("Each unknown's best value and its SSRM search limits."));
+  overlay_ = new PlotWidget;
+  overlay_->setObjectName("overlayPlot");
+  overlay_->setPlaceholder(tr("Measured response against the one simulated with the current best."));
+  table_ = new QTableWidget(0, 9);
+  table_->setObjectName("identificationResults");
+  table_->setHorizontalHeaderLabels({tr("Record"), tr("Domain"), tr("support_kr (N m/rad)"), tr("SE (N m/rad)"),
+                                     tr("α (1/s)"), tr("β (s)"), tr("Fitness"), tr("Evaluations"), tr("At bound")});
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  summary_ = new QLabel;
+  summary_->setObjectName("identificationSummary");
+  summary_->setWordWrap(true);
+  summary_->setTextFormat(Qt::RichText);
+  auto* results = new QVBoxLayout;
+  results->addWidget(table_, 1);
+  results->addWidget(summary_);
+  auto* resultsBox = new QWidget;
+  resultsBox->setLayout(results);
+
+  auto* grid = new QGridLayout;
+  grid->addWidget(fitness_, 0, 0);
+  grid->addWidget(parameters_, 0, 1, 2, 1);
+  grid->addWidget(overlay_, 1, 0);
+  grid->addWidget(resultsBox, 2, 0, 1, 2);
+  grid->setRowStretch(0, 2);
+  grid->setRowStretch(1, 2);
+  grid->setRowStretch(2, 2);
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(leftBox);
+  layout->addLayout(grid, 1);
+
+  connect(run_, &QPushButton::clicked, this, &IdentificationPage::start);
+  connect(cancel_, &QPushButton::clicked, this, &IdentificationPage::cancel);
+  connect(doc_, &SessionDocument::sessionReplaced, this, [this] {
+    cancel();  // the run's copy belongs to the session that was replaced
+    reloadRecords();
+  });
+  connect(job_, &BackgroundJob::finished, this, [this] { endRun(true, tr("Identification finished.")); });
+  connect(job_, &BackgroundJob::failed, this, [this](const QString& m) { endRun(false, m); });
+  reloadRecords();
+}
+
+void IdentificationPage::reloadRecords() {
+  records_->clear();
+  for (const DynamicTestSpec& t : doc_->session().dynamicTests) {
+    auto* item = new QListWidgetItem(QString::fromStdString(t.label));
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(Qt::Checked);
+    item->setToolTip(QString::fromStdString(t.record));
+    records_->addItem(item);
+  }
+  const bool usable = doc_->session().identification && records_->count() > 0;
+  run_->setEnabled(usable && !running());
+  if (!usable)
+    status_->setText(doc_->session().identification ? tr("The session has no shaker records.")
+                                                    : tr("The session has no identification block (substructure, unknowns, band)."));
+}
+
+IdentificationSettings IdentificationPage::settings() const {
+  IdentificationSettings s;
+  s.time = time_->isChecked();
+  s.frequency = frequency_->isChecked();
+  for (int i = 0; i < records_->count(); ++i)
+    if (records_->item(i)->checkState() == Qt::Checked) s.records.push_back(records_->item(i)->text().toStdString());
+  s.runs = runs_->value();
+  s.generations = generations_->value();
+  s.seed = static_cast<unsigned long long>(seed_->value());
+  s.jobs = jobs_->value();
+  return s;
+}
+
+void IdentificationPage::setSettings(const IdentificationSettings& s) {
+  time_->setChecked(s.time);
+  frequency_->setChecked(s.frequency);
+  for (int i = 0; i < records_->count(); ++i) {
+    const std::string label = records_->item(i)->text().toStdString();
+    const bool on = s.records.empty() || std::find(s.records.begin(), s.records.end(), label) != s.records.end();
+    records_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+  runs_->setValue(s.runs);
+  generations_->setValue(s.generations);
+  seed_->setValue(static_cast<int>(s.seed));
+  jobs_->setValue(s.jobs);
+}
+
+bool IdentificationPage::running() const { return job_->running(); }
+
+bool IdentificationPage::start() {
+  if (running()) {
+    status_->setText(tr("An identification is running; cancel it first."));
+    return false;
+  }
+  const IdentificationSettings s = settings();
+  if (s.records.empty()) {
+    status_->setText(tr("Choose at least one record."));
+    return false;
+  }
+  mailbox_ = std::make_shared<IdentificationProgress>();
+  history_ = {};
+  results_.clear();
+  warnings_.clear();
+  generationsReceived_ = 0;
+  table_->setRowCount(0);
+  summary_->clear();
+  fitness_->setFigure(nullptr);
+  parameters_->setFigure(nullptr);
+  overlay_->setFigure(nullptr);
+  progress_->setValue(0);
+  eta_->clear();
+  status_->setText(tr("Starting…"));
+  const Session session = doc_->session();
+  auto mailbox = mailbox_;
+  job_->start(tr("Identification"), [session, s, mailbox](JobContext& c) {
+    runIdentification(session, s, *mailbox, [&c] { return c.cancelled(); });
+  });
+  clock_.start();
+  timer_->start();
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  return true;
+}
+
+void IdentificationPage::cancel() {
+  if (!running()) return;
+  status_->setText(tr("Cancelling…"));
+  job_->cancel();
+}
+
+void IdentificationPage::pollProgress() {
+  IdentificationProgress::Update u = mailbox_->take();
+  generationsReceived_ = u.generationsTotal;
+  if (u.newRecord) history_ = u.header, history_.samples.clear();
+  pendingRedraw_ |= !u.generations.empty() || u.newRecord;
+  const bool redraw = pendingRedraw_;
+  for (plot::GenerationSample& g : u.generations) history_.samples.push_back(std::move(g));
+  // The history plots are redrawn at most 4 times a second (about 4 ms for their four
+  // panels), the overlay twice (as the worker posts it); the progress bar, the time left
+  // and the window itself keep 10 Hz.
+  if (redraw && !history_.samples.empty() && (!sinceDraw_.isValid() || sinceDraw_.elapsed() >= 250 || !running())) {
+    sinceDraw_.restart();
+    pendingRedraw_ = false;
+    fitness_->setFigure(plot::fitnessHistoryFigure(history_));
+    parameters_->setFigure(plot::parameterHistoryFigure(history_));
+  }
+  if (u.overlay) overlay_->setFigure(plot::responseOverlayFigure(*u.overlay));
+  for (const IdentifiedRecord& r : u.results) addResultRow(r);
+  if (!u.results.empty()) updateSummary();
+  for (const QString& w : u.warnings) warnings_ << w;
+  progress_->setValue(static_cast<int>(std::lround(1000 * std::clamp(u.fraction, 0.0, 1.0))));
+  if (running()) {
+    const double elapsed = clock_.elapsed() / 1000.0;
+    eta_->setText(u.fraction > 0.01 ? tr("%1 elapsed, about %2 left").arg(duration(elapsed), duration(elapsed * (1 - u.fraction) / u.fraction))
+                                    : tr("%1 elapsed").arg(duration(elapsed)));
+    if (!u.stage.isEmpty()) status_->setText(u.stage);
+  }
+}
+
+void IdentificationPage::addResultRow(const IdentifiedRecord& r) {
+  results_.push_back(r);
+  const ident::RecordIdentification& x = r.result;
+  const auto se = x.stdErrors.find("support_kr");
+  QStringList bound;
+  for (const std::string& b : x.atBound) bound << QString::fromStdString(b);
+  const QStringList cells{QString::fromStdString(x.label),
+                          r.domain,
+                          QString::number(x.parameters.supportKr, 'f', 1),
+                          se == x.stdErrors.end() ? QString("-") : QString::number(se->second, 'g', 3),
+                          QString::number(x.parameters.alpha, 'g', 4),
+                          QString::number(x.parameters.beta, 'g', 4),
+                          QString::number(x.fitness, 'g', 5),
+                          QString::number(x.evaluations),
+                          bound.join(", ")};
+  const int row = table_->rowCount();
+  table_->insertRow(row);
+  for (int c = 0; c < cells.size(); ++c) {
+    auto* item = new QTableWidgetItem(cells[c]);
+    if (c == 8 && !bound.isEmpty()) {
+      item->setForeground(QColor(213, 0, 0));
+      item->setToolTip(tr("The search ended on its bound: the value is a limit, not an estimate"));
+    }
+    table_->setItem(row, c, item);
+  }
+  table_->scrollToBottom();
+}
+
+void IdentificationPage::updateSummary() {
+  std::map<QString, std::vector<double>> kr;
+  double reference = 0.0;
+  for (const IdentifiedRecord& r : results_) kr[r.domain].push_back(r.result.parameters.supportKr), reference = r.reference;
+  QStringList lines;
+  for (const auto& [domain, values] : kr) {
+    const ident::ParameterSummary s = ident::summarize(values, reference);
+    lines << tr("<b>%1 domain</b>, %2 record(s): mean support_kr %3 N m/rad (std %4) against the static %5 N m/rad; "
+                "mean error %6 %, error of the mean %7 %")
+                 .arg(domain)
+                 .arg(values.size())
+                 .arg(s.mean, 0, 'f', 1)
+                 .arg(s.std, 0, 'f', 1)
+                 .arg(s.reference, 0, 'f', 1)
+                 .arg(s.meanErrorPct, 0, 'f', 2)
+                 .arg(s.errorOfMeanPct, 0, 'f', 2);
+  }
+  summary_->setText(lines.join("<br>"));
+}
+
+void IdentificationPage::endRun(bool completed, const QString& message) {
+  pollProgress();  // what the worker posted before it returned
+  timer_->stop();
+  run_->setEnabled(doc_->session().identification && records_->count() > 0);
+  cancel_->setEnabled(false);
+  QString text = message;
+  if (completed) progress_->setValue(1000);
+  if (!warnings_.isEmpty()) text += "\n" + tr("Warnings:") + "\n" + warnings_.join("\n");
+  status_->setText(text);
+  eta_->setText(tr("%1 records in %2").arg(results_.size()).arg(duration(clock_.elapsed() / 1000.0)));
+  emit runEnded(completed);
+}
+
+QString IdentificationPage::statusText() const { return status_->text(); }
+QString IdentificationPage::summaryText() const { return summary_->text(); }
+
+}  // namespace spud::gui

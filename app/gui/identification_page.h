@@ -1,0 +1,86 @@
+#pragma once
+// Identification page: the support fixity (and Rayleigh damping) identified from the
+// session's shaker records in the time and/or the frequency domain, by the same setup as
+// `spudlab-cli identify`, in a worker thread. While it runs: a progress bar with the time
+// left, and live plots fed from the GA's generation reports (best and mean fitness, each
+// unknown's best value inside the SSRM limits, the measured response against the one
+// simulated with the current best), redrawn at 10 Hz. Cancel stops within one generation
+// and keeps the records already finished. The results table gives each record's values
+// with standard errors and bound hits, and per domain the study's two error measures.
+#include <QElapsedTimer>
+#include <QWidget>
+#include <memory>
+
+#include "app/gui/identification_run.h"
+
+class QCheckBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace spud::gui {
+
+class BackgroundJob;
+class PlotWidget;
+class SessionDocument;
+
+class IdentificationPage : public QWidget {
+  Q_OBJECT
+ public:
+  explicit IdentificationPage(SessionDocument* doc, QWidget* parent = nullptr);
+
+  // Settings as the form holds them; setSettings fills the form (tests, quick checks).
+  IdentificationSettings settings() const;
+  void setSettings(const IdentificationSettings& s);
+
+  // Starts on the document's session as it is now (unsaved edits included: the run works
+  // on a copy); false, with the reason on the status line, when a run is going.
+  bool start();
+  void cancel();
+  bool running() const;
+
+  BackgroundJob* job() const { return job_; }
+  PlotWidget* fitnessPlot() const { return fitness_; }
+  PlotWidget* parameterPlot() const { return parameters_; }
+  PlotWidget* overlayPlot() const { return overlay_; }
+  QTableWidget* resultsTable() const { return table_; }
+  QString statusText() const;
+  QString summaryText() const;
+  long generationsReceived() const { return generationsReceived_; }
+  const std::vector<IdentifiedRecord>& results() const { return results_; }
+
+ signals:
+  void runEnded(bool completed);  // finished, failed or cancelled
+
+ private:
+  void reloadRecords();
+  void pollProgress();  // the 10 Hz timer: take what the worker posted, redraw
+  void addResultRow(const IdentifiedRecord& r);
+  void updateSummary();
+  void endRun(bool completed, const QString& message);
+
+  SessionDocument* doc_;
+  BackgroundJob* job_;
+  std::shared_ptr<IdentificationProgress> mailbox_;
+  QTimer* timer_;
+  QElapsedTimer clock_, sinceDraw_;
+  bool pendingRedraw_ = false;
+  QCheckBox *time_, *frequency_;
+  QListWidget* records_;
+  QSpinBox *runs_, *generations_, *seed_, *jobs_;
+  QPushButton *run_, *cancel_;
+  QProgressBar* progress_;
+  QLabel *eta_, *status_, *summary_;
+  PlotWidget *fitness_, *parameters_, *overlay_;
+  QTableWidget* table_;
+  plot::IdentificationHistory history_;
+  std::vector<IdentifiedRecord> results_;
+  QStringList warnings_;
+  long generationsReceived_ = 0;
+};
+
+}  // namespace spud::gui

@@ -1,0 +1,190 @@
+// The Identification page under the offscreen platform (Qt Test), on the demo campaign
+// session: a short run fills the live plots and the results table with exactly the numbers
+// of an independent call of the core on the same record and settings; a run at the study's
+// budget cancels within a second with the GUI thread never blocked; the live plots cost
+// the search less than 5% (posting on the worker, drawing on the GUI thread); a session without an identification block cannot start.
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <ctime>
+
+#include "acquisition/substructure/session_identification.h"
+#include "app/gui/background_job.h"
+#include "app/gui/identification_page.h"
+#include "app/gui/plot_widget.h"
+#include "app/gui/session_document.h"
+#include "app/plot/plot_style.h"
+#include "app/plot/render.h"
+#include "core/session/session.h"
+#include "pixel_stats.h"
+
+using spud::gui::IdentificationPage;
+using spud::gui::IdentificationSettings;
+using spud::gui::SessionDocument;
+
+class IdentificationPageTest : public QObject {
+  Q_OBJECT
+ private:
+  QString demo() const { return QString(SPUDLAB_RESOURCE_DIR) + "/sessions/demo"; }
+
+  static double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+
+  static void expectDrawn(spud::gui::PlotWidget* w, const char* what) {
+    QVERIFY2(w->figure() != nullptr, what);
+    const QImage img = spud::plot::renderImage(*w->figure(), QSize(800, 400));
+    QCOMPARE(img.size(), QSize(800, 400));
+    QVERIFY2(spud::test::nonWhitePixels(img) > 4000, what);                  // axes, labels, curves
+    QVERIFY2(spud::test::pixelsNear(img, spud::plot::seriesColour(0)) > 150, what);  // the first curve
+  }
+
+ private slots:
+  void shortRunFillsPlotsAndTableWithTheCoresNumbers() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    page.resize(1200, 800);
+    page.show();
+    QCOMPARE(page.findChild<QListWidget*>("identificationRecords")->count(), 10);
+    IdentificationSettings s;
+    s.time = false;
+    s.records = {"F2"};
+    s.runs = 2;
+    s.generations = 12;
+    s.seed = 7;
+    s.jobs = 1;
+    page.setSettings(s);
+    QCOMPARE(page.settings().records, std::vector<std::string>{"F2"});
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QVERIFY(!page.start());  // one run at a time
+    QVERIFY(ended.wait(60000));
+    QCOMPARE(ended.takeFirst().at(0).toBool(), true);
+    QCOMPARE(page.generationsReceived(), 24L);
+    QCOMPARE(page.resultsTable()->rowCount(), 1);
+    QCOMPARE(page.resultsTable()->item(0, 0)->text(), QString("F2"));
+    QCOMPARE(page.resultsTable()->item(0, 1)->text(), QString("frequency"));
+    expectDrawn(page.fitnessPlot(), "fitness");
+    expectDrawn(page.parameterPlot(), "parameters");
+    expectDrawn(page.overlayPlot(), "overlay");
+    QVERIFY2(page.summaryText().contains("frequency domain"), qPrintable(page.summaryText()));
+
+    // The same record, settings and seed straight through the core.
+    const spud::acq::SessionIdentification setup(spud::readSession(demo().toStdString()));
+    spud::ident::IdentifyOptions opt = setup.options(spud::ident::Domain::Frequency);
+    opt.ga.runs = 2, opt.ga.generations = 12, opt.ga.seed = 7, opt.ga.threads = 1;
+    const auto direct = spud::ident::identifyRecord(setup.model(), setup.load(setup.recordIndices({"F2"})[0]).record,
+                                                    setup.start(), setup.unknowns(), opt);
+    const auto& shown = page.results().at(0);
+    QCOMPARE(shown.result.parameters.supportKr, direct.parameters.supportKr);
+    QCOMPARE(shown.result.parameters.alpha, direct.parameters.alpha);
+    QCOMPARE(shown.result.evaluations, direct.evaluations);
+    QCOMPARE(page.resultsTable()->item(0, 2)->text(), QString::number(direct.parameters.supportKr, 'f', 1));
+    QCOMPARE(shown.reference, 550.0);  // the demo rig's static support_kr
+  }
+
+  void studyBudgetRunCancelsWithinASecondAndNeverBlocksTheGui() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    page.show();
+    IdentificationSettings s;  // the study's budget: 15 runs x 100 generations, both domains, 10 records
+    s.jobs = 2;
+    page.setSettings(s);
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QTRY_VERIFY_WITH_TIMEOUT(page.generationsReceived() >= 40 && page.overlayPlot()->figure(), 30000);
+    expectDrawn(page.fitnessPlot(), "live fitness");
+    expectDrawn(page.overlayPlot(), "live overlay");
+    // The GUI thread's own clock while the search runs and the plots redraw: a 20 ms timer
+    // whose gaps show any block of the event loop.
+    QElapsedTimer sinceTick;
+    qint64 longestGapMs = 0;
+    int ticks = 0;
+    QTimer tick;
+    tick.setInterval(20);
+    connect(&tick, &QTimer::timeout, [&] {
+      if (sinceTick.isValid()) longestGapMs = std::max(longestGapMs, sinceTick.elapsed());
+      sinceTick.restart();
+      ++ticks;
+    });
+    const long before = page.generationsReceived();
+    tick.start();
+    QTest::qWait(1000);
+    tick.stop();
+    qInfo("GUI thread during the search: %d ticks of 20 ms in 1 s, longest gap %lld ms; %ld generations drawn meanwhile",
+          ticks, longestGapMs, page.generationsReceived() - before);
+    QVERIFY2(ticks >= 10, qPrintable(QString::number(ticks)));  // the window can repaint at >= 10 Hz
+    QVERIFY2(longestGapMs < 250, qPrintable(QString::number(longestGapMs)));
+    QVERIFY(page.generationsReceived() > before);
+    QVERIFY(page.running());
+    QElapsedTimer c;
+    c.start();
+    page.cancel();
+    QVERIFY(ended.wait(5000));
+    const qint64 cancelMs = c.elapsed();
+    qInfo("cancel took %lld ms", cancelMs);
+    QVERIFY2(cancelMs < 1000, qPrintable(QString::number(cancelMs)));
+    QCOMPARE(ended.takeFirst().at(0).toBool(), false);
+    QVERIFY2(page.statusText().contains("Cancelled"), qPrintable(page.statusText()));
+    QVERIFY(page.start());  // a new run can start at once
+    page.cancel();
+    QVERIFY(ended.wait(5000));
+  }
+
+  void liveProgressCostsTheSearchLessThanFivePercent() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    page.resize(1200, 800);
+    page.show();  // the plots are painted as in the window
+    IdentificationSettings s;
+    s.frequency = false;
+    s.records = {"F1", "F3"};
+    s.runs = 3;
+    s.generations = 40;
+    s.jobs = 1;
+    page.setSettings(s);
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QTest::qWait(300);  // the first paint of the page is not the run's
+    const double guiCpuBefore = threadCpuSeconds();
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(120000));
+    const double guiCpu = threadCpuSeconds() - guiCpuBefore;  // this thread: polls, figures, painting
+    QCOMPARE(page.results().size(), size_t(2));
+    const double search = page.results()[0].seconds + page.results()[1].seconds;
+    qInfo("GUI thread: %.3f s of CPU for %.3f s of search (%.2f%%)", guiCpu, search, 100 * guiCpu / search);
+    QVERIFY2(guiCpu < 0.05 * search, qPrintable(QString::number(guiCpu)));
+    for (const auto& r : page.results()) {
+      qInfo("%s: %.3f s, posting progress %.4f s (%.2f%%)", r.result.label.c_str(), r.seconds, r.progressSeconds,
+            100 * r.progressSeconds / r.seconds);
+      QVERIFY(r.progressSeconds > 0.0);
+      QVERIFY2(r.progressSeconds < 0.05 * r.seconds, r.result.label.c_str());
+    }
+  }
+
+  void sessionWithoutIdentificationBlockCannotStart() {
+    SessionDocument doc;
+    doc.newFromTemplate("lab-1to210");
+    IdentificationPage page(&doc);
+    auto* run = page.findChild<QPushButton*>("runIdentification");
+    QVERIFY(run && !run->isEnabled());
+    QVERIFY2(page.statusText().contains("identification block") || page.statusText().contains("no shaker records"),
+             qPrintable(page.statusText()));
+    // start() anyway (a shortcut): the core's message, no crash.
+    IdentificationSettings s;
+    page.setSettings(s);
+    QVERIFY(!page.start() || QSignalSpy(&page, &IdentificationPage::runEnded).wait(10000));
+  }
+};
+
+QTEST_MAIN(IdentificationPageTest)
+#include "identification_page_test.moc"
