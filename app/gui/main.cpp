@@ -3,6 +3,7 @@
 //   spudlab --screenshots DIR [--scope CSV] [SESSION_FOLDER]   (pictures of every page)
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
 
 #include "app/gui/main_window.h"
 #include "app/gui/screenshot_tour.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   w.setInteractive(!tour);
   if (!cli.positionalArguments().isEmpty() && !w.openSession(cli.positionalArguments().front()) && tour) return 1;
   w.show();
+  if (!tour) QTimer::singleShot(0, &w, &spud::gui::MainWindow::offerRecovery);  // after a crash: the autosave
   if (tour) {
     auto* t = new spud::gui::ScreenshotTour(&w, cli.value(shots), cli.value(scope));
     QObject::connect(t, &spud::gui::ScreenshotTour::done, &app, &QApplication::exit);

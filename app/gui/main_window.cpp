@@ -8,17 +8,21 @@
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QUndoStack>
 
 #include "app/gui/excitation_page.h"
+#include "app/gui/identification_page.h"
 #include "app/gui/import_page.h"
 #include "app/gui/campaign_page.h"
 #include "app/gui/modes_page.h"
 #include "app/gui/recent_sessions.h"
+#include "app/gui/recovery_store.h"
 #include "app/gui/rig_page.h"
 #include "app/gui/session_document.h"
 #include "app/gui/session_page.h"
@@ -39,6 +43,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   excitationPage_ = new ExcitationPage(doc_);
   importPage_ = new ImportPage(doc_);
   modesPage_ = new ModesPage(doc_);
+  identificationPage_ = new IdentificationPage(doc_);
   campaignPage_ = new CampaignPage(doc_);
 
   nav_ = new QListWidget;
@@ -50,6 +55,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                                 {excitationPage_, tr("Excitation")},
                                                 {importPage_, tr("Import")},
                                                 {modesPage_, tr("Modes")},
+                                                {identificationPage_, tr("Identification")},
                                                 {campaignPage_, tr("Campaign")}};
   for (const auto& [w, name] : pages) {
     w->setObjectName(name.toLower() + "Page");
@@ -86,9 +92,45 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->showMessage(tr("Saved %1").arg(f), 5000);
   });
   connect(importPage_, &ImportPage::importFailed, this, [this](const QString& m) { reportError(tr("Import"), m); });
+  recovery_ = new RecoveryStore(doc_, this);
+  connect(recovery_, &RecoveryStore::autosaveFailed, this, [this](const QString& m) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(m), 10000);
+  });
   buildMenus();
   updateTitle();
   resize(1280, 800);
+}
+
+std::vector<RecoveryEntry> MainWindow::recoverableSessions() const { return RecoveryStore::orphaned(); }
+
+bool MainWindow::restoreRecovery(const RecoveryEntry& e) {
+  try {
+    recovery_->restore(e);
+  } catch (const std::exception& x) {
+    reportError(tr("Restore autosave"), QString::fromStdString(x.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Restored the autosaved edits of %1; save to keep them").arg(e.sessionName), 10000);
+  return true;
+}
+
+void MainWindow::offerRecovery() {
+  const std::vector<RecoveryEntry> found = recoverableSessions();
+  if (found.empty() || !interactive_) return;
+  const RecoveryEntry& e = found.front();
+  QMessageBox box(QMessageBox::Question, tr("Restore unsaved edits"),
+                  tr("SpudLab did not close normally. Unsaved edits of the session \u201c%1\u201d%2 were autosaved at %3.\n\n"
+                     "Restore them? (They stay unsaved until you save.)")
+                      .arg(e.sessionName.isEmpty() ? tr("untitled") : e.sessionName,
+                           e.sessionFolder.isEmpty() ? QString() : tr(" in %1").arg(e.sessionFolder),
+                           QLocale().toString(e.savedAt.toLocalTime(), QLocale::ShortFormat)),
+                  QMessageBox::NoButton, this);
+  QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  box.addButton(tr("Not now"), QMessageBox::RejectRole);
+  box.exec();
+  if (box.clickedButton() == restore) restoreRecovery(e);
+  else if (box.clickedButton() == discard) RecoveryStore::discard(e);
 }
 
 void MainWindow::buildMenus() {

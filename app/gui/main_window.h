@@ -4,6 +4,7 @@
 // recent sessions, Undo, Redo) and the status bar. The window only wires pages to the
 // SessionDocument; each page is its own class and file.
 #include <QMainWindow>
+#include <vector>
 #include <QStringList>
 
 class QListWidget;
@@ -16,9 +17,12 @@ class CampaignPage;
 class ExcitationPage;
 class ImportPage;
 class ModesPage;
+class IdentificationPage;
 class RigPage;
 class SessionDocument;
 class SessionPage;
+class RecoveryStore;
+struct RecoveryEntry;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -45,7 +49,15 @@ class MainWindow : public QMainWindow {
   ExcitationPage* excitationPage() const { return excitationPage_; }
   ImportPage* importPage() const { return importPage_; }
   ModesPage* modesPage() const { return modesPage_; }
+  IdentificationPage* identificationPage() const { return identificationPage_; }
   CampaignPage* campaignPage() const { return campaignPage_; }
+  RecoveryStore* recovery() const { return recovery_; }
+
+  // Autosaves left by SpudLab processes that ended abnormally; offerRecovery asks about
+  // the newest (a dialog; without one, interactive off, it only lists them).
+  std::vector<RecoveryEntry> recoverableSessions() const;
+  void offerRecovery();
+  bool restoreRecovery(const RecoveryEntry& e);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -67,7 +79,9 @@ class MainWindow : public QMainWindow {
   ExcitationPage* excitationPage_;
   ImportPage* importPage_;
   ModesPage* modesPage_;
+  IdentificationPage* identificationPage_;
   CampaignPage* campaignPage_;
+  RecoveryStore* recovery_;
   QMenu* recentMenu_ = nullptr;
   bool interactive_ = true;
   QString lastError_;

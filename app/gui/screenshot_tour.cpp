@@ -74,7 +74,7 @@ void ScreenshotTour::step() {
       break;
     case 6:
       // A quick campaign (a few seconds) so that the page shows its steps and the report.
-      w_->showPage(5);
+      w_->showPage(static_cast<int>(w_->pageNames().indexOf("Campaign")));
       w_->campaignPage()->setQuickRun(true);
       w_->campaignPage()->setReportFolder(QDir::temp().filePath("spudlab-tour-report-" + QString::number(QCoreApplication::applicationPid())));
       if (!w_->campaignPage()->start()) step();  // else continues on finished

@@ -19,8 +19,20 @@ void SessionDocument::open(const QString& folderOrManifest) {
   session_ = std::move(s);
   undo_.clear();
   modifiedOutsideUndo_ = false;
+  recovered_ = false;
   emit sessionReplaced();
   emit modifiedChanged(false);
+}
+
+void SessionDocument::openRecovered(const nlohmann::json& manifest, const QString& folder, const std::string& source) {
+  Session s = parseSession(manifest, source);
+  if (!folder.isEmpty()) s.folder = QDir::cleanPath(folder).toStdString();
+  session_ = std::move(s);
+  undo_.clear();
+  modifiedOutsideUndo_ = true;
+  recovered_ = true;
+  emit sessionReplaced();
+  emit modifiedChanged(true);
 }
 
 void SessionDocument::newFromTemplate(const std::string& builtinName) {
@@ -28,6 +40,7 @@ void SessionDocument::newFromTemplate(const std::string& builtinName) {
   session_.folder.clear();
   undo_.clear();
   modifiedOutsideUndo_ = true;  // never saved
+  recovered_ = false;
   emit sessionReplaced();
   emit modifiedChanged(true);
 }
@@ -37,6 +50,7 @@ void SessionDocument::save() {
   writeSession(session_, session_.folder);
   undo_.setClean();
   modifiedOutsideUndo_ = false;
+  recovered_ = false;
   emit saved(folder());
   emit modifiedChanged(false);
 }
@@ -49,6 +63,7 @@ void SessionDocument::saveAs(const QString& folder) {
   session_ = readSession(f);
   undo_.setClean();
   modifiedOutsideUndo_ = false;
+  recovered_ = false;
   emit saved(this->folder());
   emit modifiedChanged(false);
 }

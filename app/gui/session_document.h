@@ -28,6 +28,13 @@ class SessionDocument : public QObject {
   // Writes session.json atomically into the current folder / a new one.
   void save();
   void saveAs(const QString& folder);
+  // Edits made here and not saved: what an autosave must keep (a new, never edited
+  // session from a template is modified but holds nothing worth recovering).
+  bool hasUnsavedEdits() const { return !undo_.isClean() || recovered_; }
+  // Replaces the session with one recovered from an autosave: `manifest` as
+  // sessionToJson wrote it, living in `folder` (empty: never saved). The document is
+  // modified until saved. Throws InputError naming `source` for a manifest it cannot read.
+  void openRecovered(const nlohmann::json& manifest, const QString& folder, const std::string& source);
 
   // Replaces the rig through an undoable command named `what` ("Edit hull mass").
   void setRig(const RigSpec& rig, const QString& what);
@@ -44,6 +51,7 @@ class SessionDocument : public QObject {
   Session session_;
   QUndoStack undo_;
   bool modifiedOutsideUndo_ = false;
+  bool recovered_ = false;
 };
 
 }  // namespace spud::gui

@@ -89,6 +89,8 @@ nlohmann::json locationToJson(const Location& l);
 RigSpec parseRig(const nlohmann::json& rig, const std::string& source);
 nlohmann::json rigToJson(const RigSpec& rig);
 
+// The session's manifest as writeSession writes it (unknown fields of `raw` kept).
+nlohmann::json sessionToJson(const Session& s);
 // Writes the session's manifest atomically (keeps unknown fields of `raw`).
 void writeSession(const Session& s, const std::filesystem::path& folder);
 

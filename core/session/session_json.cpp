@@ -174,7 +174,7 @@ Session readSession(const fs::path& folderOrManifest) {
   return s;
 }
 
-void writeSession(const Session& s, const fs::path& folder) {
+json sessionToJson(const Session& s) {
   json j = s.raw.is_object() ? s.raw : json::object();
   j["format"] = kFormat;
   if (!s.name.empty()) j["name"] = s.name;
@@ -182,6 +182,11 @@ void writeSession(const Session& s, const fs::path& folder) {
   json rig = j.contains("rig") && j["rig"].is_object() ? j["rig"] : json::object();
   rig.update(rigToJson(s.rig));
   j["rig"] = rig;
+  return j;
+}
+
+void writeSession(const Session& s, const fs::path& folder) {
+  const json j = sessionToJson(s);
   fs::create_directories(folder);
   writeFileAtomically(folder / "session.json", j.dump(2) + "\n");
 }
