@@ -24,6 +24,7 @@
 #include "app/report/campaign_document.h"
 #include "app/report/campaign_figures.h"
 #include "app/report/campaign_report.h"
+#include "app/report/report_pdf.h"
 #include "acquisition/scope/scope_import.h"
 #include "core/session/session.h"
 #include "core/util/atomic_file.h"
@@ -102,8 +103,9 @@ void prepareReportFolder(const fs::path& dir) {
     if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "--report must be a folder, and this is a file");
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string n = e.path().filename().string();
-      const bool ours = n == "campaign.json" || n == "report.html" || n == "figures" || n == "checkpoints" ||
-                        n.rfind(".campaign.json.tmp-", 0) == 0 || n.rfind(".report.html.tmp-", 0) == 0;
+      const bool ours = n == "campaign.json" || n == "report.html" || n == "report.pdf" || n == "figures" ||
+                        n == "checkpoints" || n.rfind(".campaign.json.tmp-", 0) == 0 || n.rfind(".report.html.tmp-", 0) == 0 ||
+                        n.rfind(".report.pdf.tmp-", 0) == 0;
       if (!ours)
         throw InputError(dir.string(), "the report folder is not empty and holds more than a campaign report ('" + n +
                                            "'); give a new or empty folder");
@@ -236,7 +238,9 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
   for (const auto& f : figures) doc["figures"].push_back({{"file", f.file}, {"caption", f.caption}});
   doc["elapsed_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
   writeFileAtomically(reportDir / "campaign.json", doc.dump(2) + "\n");
-  writeFileAtomically(reportDir / "report.html", report::campaignHtml(doc, figures));
+  const std::string html = report::campaignHtml(doc, figures);
+  writeFileAtomically(reportDir / "report.html", html);
+  report::writeReportPdf(html, reportDir, "report.pdf", "SpudLab campaign report: " + s.name);
 
   if (args.flag("json")) {
     out << doc.dump(2) << "\n";
@@ -246,7 +250,7 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
       out << "  " << stp["name"].get<std::string>() << ": " << stp["status"].get<std::string>()
           << (stp.contains("message") ? " (" + stp["message"].get<std::string>() + ")" : "") << "\n";
     out << doc["summary"]["sentence"].get<std::string>() << "\n";
-    out << "Report: " << (reportDir / "report.html").string() << "\n";
+    out << "Report: " << (reportDir / "report.html").string() << " (and report.pdf)\n";
   }
   return ok ? 0 : 1;
 }

@@ -73,6 +73,18 @@ TEST(CampaignCli, DemoRunsEveryStepWritesTheReportAndLeavesTheSessionAlone) {
     EXPECT_GT(fs::file_size(png), 5000u) << png;  // a drawn plot, not an empty image
     EXPECT_NE(html.find("src=\"" + f["file"].get<std::string>() + "\""), std::string::npos);
   }
+  // The same report as a PDF: complete, several pages, every figure embedded as an image.
+  const std::string pdf = test::slurp(out / "report.pdf");
+  ASSERT_GT(pdf.size(), 1000u);
+  EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+  EXPECT_NE(pdf.find("%%EOF", pdf.size() - 16), std::string::npos);
+  auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = pdf.find(what); at != std::string::npos; at = pdf.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GE(count("/Type /Page\n") + count("/Type /Page\r") + count("/Type /Page "), 2u);
+  EXPECT_GE(count("/Subtype /Image"), doc["figures"].size());
   // A second run into the same report folder replaces the earlier report. With one record
   // the diagnosis cannot hold any out: that step fails with the reason, the others still
   // run, the report says so and the exit code is non-zero.
