@@ -57,11 +57,15 @@ plot::FigurePtr makeFixityFigure(const ordered_json& campaign) {
 
 plot::FigurePtr makeGapMapFigure(const ordered_json& campaign) {
   const ordered_json* d = stepResult(campaign, "diagnosis");
-  if (!d || !d->contains("baseline") || !(*d)["baseline"].contains("map")) return nullptr;
+  return d ? makeDiagnosisGapMapFigure(*d) : nullptr;
+}
+
+plot::FigurePtr makeDiagnosisGapMapFigure(const ordered_json& diagnosis) {
+  if (!diagnosis.contains("baseline") || !diagnosis["baseline"].contains("map")) return nullptr;
   std::vector<std::string> channels;
   std::vector<std::pair<double, double>> bands;
   std::map<std::pair<std::string, double>, double> ratio;
-  for (const auto& c : (*d)["baseline"]["map"]) {
+  for (const auto& c : diagnosis["baseline"]["map"]) {
     if (c.value("stage", "") != "dynamic") continue;
     const std::string ch = c.value("channel", "");
     const double lo = c["band_hz"][0].get<double>(), hi = c["band_hz"][1].get<double>();

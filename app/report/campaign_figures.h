@@ -15,5 +15,8 @@ plot::FigurePtr makeFixityFigure(const nlohmann::ordered_json& campaign);
 // The diagnosis gap map: shaker channels x frequency bands, coloured by gap / noise floor
 // (log colour; 1 is the floor). nullptr when the diagnosis has no shaker map.
 plot::FigurePtr makeGapMapFigure(const nlohmann::ordered_json& campaign);
+// The same from the diagnosis document itself (`spudlab-cli diagnose --json`, i.e.
+// diag::diagnosisJson), as the desktop application's diagnosis page has it.
+plot::FigurePtr makeDiagnosisGapMapFigure(const nlohmann::ordered_json& diagnosis);
 
 }  // namespace spud::report

@@ -96,6 +96,30 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
   return loc;
 }
 
+// The front end's hooks (DiagnosisOptions::progress and cancel): the steps done, counted
+// against the steps the run will take, reported one at a time from whichever thread did
+// one; the cancel flag is polled at every step.
+class Steps {
+ public:
+  explicit Steps(const DiagnosisOptions& o) : o_(o) {}
+  void setTotal(long total) { total_ = total; }
+  void checkCancel() const {
+    if (o_.cancel && o_.cancel->load()) throw DiagnosisCancelled();
+  }
+  void done(const std::string& what, long steps = 1) {
+    checkCancel();
+    if (!o_.progress) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ += steps;
+    o_.progress(total_ > 0 ? std::min(1.0, static_cast<double>(done_) / static_cast<double>(total_)) : 0.0, what);
+  }
+
+ private:
+  const DiagnosisOptions& o_;
+  std::mutex mutex_;
+  long done_ = 0, total_ = 0;
+};
+
 }  // namespace
 
 DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
@@ -105,6 +129,18 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   DiagnosisReport rep;
   const Library lib = candidateLibrary(s, o.effects);
   rep.notTested = lib.notTested;
+  Steps steps(o);
+  {
+    // Records read, the baseline's fits (all records, each fold, each record) and map, and
+    // per candidate its folds and the fit on all records (one step when it is rig-only).
+    long selected = 0;
+    for (const DynamicTestSpec& t : s.dynamicTests)
+      selected += o.records.empty() || std::find(o.records.begin(), o.records.end(), t.label) != o.records.end();
+    const long folds = std::max(1L, std::min(static_cast<long>(o.folds), selected));
+    long total = selected > 0 ? selected + 2 + folds + selected : 0;
+    for (const Candidate& c : lib.candidates) total += c.affects(Stage::Dynamic) && selected > 0 ? folds + 1 : 1;
+    steps.setTotal(total);
+  }
 
   // --- Data of every stage.
   const StageData sd = stageData(s, rep.notes);
@@ -133,6 +169,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
       if (!o.records.empty() && std::find(o.records.begin(), o.records.end(), s.dynamicTests[i].label) == o.records.end()) continue;
       dyn.records.emplace_back(acq::loadSubstructureRecord(s, i, dyn.plan), ro);
+      steps.done("read shaker record " + s.dynamicTests[i].label);
     }
     if (dyn.records.size() < 2)
       throw InputError("session.json dynamic_tests", "the diagnosis needs at least 2 shaker records to hold some out (found " +
@@ -176,6 +213,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   dynStage.stage = "dynamic";
   if (haveDynamic) {
   baseAll = fitDynamic(dyn, allRecs, baseLayout, {}, starts, {});
+  steps.done("baseline: identified on every record");
   {
     std::shared_ptr<ident::ReducedSubstructure> keep;
     const DynamicPrediction pred = dyn.prediction({}, baseAll.p, keep);
@@ -193,6 +231,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     const auto train = complement(nrec, folds[static_cast<size_t>(f)]);
     baseFold.push_back(fitDynamic(dyn, train, baseLayout, {}, {baseAll.p}, {}));
     baseHeld.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {}, baseFold.back().p));
+    steps.done("baseline: fold " + std::to_string(f + 1) + " of " + std::to_string(K));
   }
   rep.supportKrBefore = baseAll.p.supportKr;
   // Per record: consistency of the fixity across the force signals.
@@ -200,6 +239,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     const FitResult one = fitDynamic(dyn, {r}, baseLayout, {}, {baseAll.p}, {});
     rep.recordKr.push_back(one.p.supportKr);
     rep.recordKrSe.push_back(one.krSe);
+    steps.done("baseline: record " + std::to_string(r + 1) + " of " + std::to_string(nrec));
   }
   {
     double sw = 0, swx = 0;
@@ -225,6 +265,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   rep.dynamicGap = dynStage.gap;
   rep.dynamicFloor = dynStage.noiseFloor;
   rep.map = gapMap(dyn, {}, baseAll.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess);
+  steps.done("baseline: gap map");
   } else {
     rep.supportKrBefore = start.supportKr;
     dynStage.details.push_back("no shaker records");
@@ -273,6 +314,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
         const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, {baseFold[static_cast<size_t>(f)].p}, effectStarts);
         train += fr.chi2 / static_cast<double>(fr.residuals);
         held.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {{&c, fr.effectValues[0]}}, fr.p));
+        steps.done(c.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
       }
       const FitResult all = fitDynamic(dyn, allRecs, l, {}, {baseAll.p}, effectStarts);
       cr.value = all.effectValues[0];
@@ -363,7 +405,9 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   auto worker = [&] {
     for (size_t i = next++; i < lib.candidates.size(); i = next++) {
       try {
+        steps.checkCancel();
         rep.candidates[i] = evaluate(lib.candidates[i]);
+        steps.done(lib.candidates[i].name() + ": done");
       } catch (...) {
         std::lock_guard<std::mutex> lock(failureMutex);
         if (!failure) failure = std::current_exception();

@@ -16,6 +16,8 @@
 //    median over the held-out records; a gap also needs gap - floor >= minDynamicExcess.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
 // is 100 (1 - z_after / z_before) over the stages where the baseline gap is significant.
+#include <atomic>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -25,6 +27,7 @@
 #include "calibration/diagnosis/instrument_residual.h"
 #include "calibration/model/model_calibration.h"
 #include "core/session/session.h"
+#include "core/util/error.h"
 
 namespace spud::diag {
 
@@ -43,6 +46,19 @@ struct DiagnosisOptions {
   double minShrinkPct = 20.0;
   ResidualOptions residual;
   std::vector<std::string> records;  // labels to use (empty: all)
+  // Hooks for a front end that runs the diagnosis in the background; neither changes a
+  // result. `progress(fraction, what)` is called after each step (a record read, a fit of
+  // the baseline, a fold of a candidate), one call at a time but from whichever thread
+  // finished the step. `cancel` is polled at the same points: once it is true, diagnose
+  // throws DiagnosisCancelled (within one fit of the moment it was set).
+  std::function<void(double fraction, const std::string& what)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Thrown by diagnose when DiagnosisOptions::cancel was set.
+class DiagnosisCancelled : public Error {
+ public:
+  DiagnosisCancelled() : Error("diagnosis cancelled") {}
 };
 
 struct MapCell {

@@ -45,14 +45,14 @@ Eigen::VectorXd triggerSignal(const Eigen::Ref<const Eigen::MatrixXd>& x) {
   return env;
 }
 
-HitDetection detectHits(const Eigen::Ref<const Eigen::MatrixXd>& signals, double fs, Eigen::Index segment,
+HitDetection detectHits(const Eigen::Ref<const Eigen::MatrixXd>& traces, double fs, Eigen::Index segment,
                         const HitDetectionOptions& o, const std::string& where) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError(where, why);
   if (!(fs > 0.0)) throw InputError(where, "the sample rate must be positive");
-  const Eigen::Index n = signals.rows();
-  if (n < 16 || signals.cols() < 1) throw InputError(where, "the record has only " + std::to_string(n) + " samples");
-  const Eigen::VectorXd a = triggerSignal(signals);
+  const Eigen::Index n = traces.rows();
+  if (n < 16 || traces.cols() < 1) throw InputError(where, "the record has only " + std::to_string(n) + " samples");
+  const Eigen::VectorXd a = triggerSignal(traces);
 
   HitDetection d;
   const Eigen::Index block = std::max<Eigen::Index>(16, static_cast<Eigen::Index>(0.05 * fs));

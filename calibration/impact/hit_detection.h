@@ -33,11 +33,11 @@ struct HitDetection {
   double noiseRms = 0.0;        // the noise floor estimate
 };
 
-// `signals` (samples x channels) is the hammer force when there is one, else the
+// `traces` (samples x channels) is the hammer force when there is one, else the
 // responses; a sample triggers when triggerSignal() of it reaches the threshold.
 // `segment` is the analysis length in samples. Throws spud::InputError(where, ...) when
 // no hit crosses the threshold, telling the largest value and the threshold.
-HitDetection detectHits(const Eigen::Ref<const Eigen::MatrixXd>& signals, double sampleRate, Eigen::Index segment,
+HitDetection detectHits(const Eigen::Ref<const Eigen::MatrixXd>& traces, double sampleRate, Eigen::Index segment,
                         const HitDetectionOptions& options, const std::string& where);
 
 // max_c |x(i, c) - median_c| per sample: the responses' envelope for triggering, with

@@ -152,6 +152,13 @@ SessionMeasurements measurementsFromSession(const Session& s, const SessionMeasu
   return r;
 }
 
+ModelCalibrationOptions sessionCalibrationDefaults(const Session& s) {
+  ModelCalibrationOptions o;
+  o.parameters = parseRigParameters("joint_kr", "--parameters");
+  o.context.supportLeg = s.identification ? s.identification->substructure.leg : 0;
+  return o;
+}
+
 ordered_json identifiabilityJson(const Identifiability& id) {
   ordered_json j;
   j["identifiable"] = id.identifiable();

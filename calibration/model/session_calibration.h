@@ -48,6 +48,11 @@ struct SessionMeasurements {
 // file) for a bad file; a session with neither file gives empty measurements.
 SessionMeasurements measurementsFromSession(const Session& s, const SessionMeasurementOptions& o = {});
 
+// The options of `spudlab-cli calibrate model SESSION` when none are given: joint_kr
+// fitted, the identification's substructure leg as the support leg (leg 0 without an
+// identification block). The desktop application's dry run starts from the same.
+ModelCalibrationOptions sessionCalibrationDefaults(const Session& s);
+
 nlohmann::ordered_json identifiabilityJson(const Identifiability& id);
 // The report: parameters (value, std_error, initial, 95% interval), residuals before and
 // after, chi-square, identifiability before and after, correlations, warnings.

@@ -182,11 +182,11 @@ int runLegs(const cli::CliArgs& a, std::ostream& out) {
 int runModel(const cli::CliArgs& a, std::ostream& out, std::ostream& err) {
   if (a.positionals().size() != 2) throw cli::UsageError{"calibrate model needs exactly one SESSION (folder or session.json)"};
   const Session s = readSession(a.positionals()[1]);
-  ModelCalibrationOptions o;
-  o.parameters = parseRigParameters(a.option("parameters", "joint_kr"), "--parameters");
-  o.context.supportLeg = static_cast<int>(a.integer("support-leg", s.identification ? s.identification->substructure.leg : 0));
-  o.modelRelativeError = a.number("model-error", 0.0);
-  o.maxRelativeStdError = a.number("max-rel-se", 0.5);
+  ModelCalibrationOptions o = sessionCalibrationDefaults(s);
+  if (const auto list = a.option("parameters")) o.parameters = parseRigParameters(*list, "--parameters");
+  o.context.supportLeg = static_cast<int>(a.integer("support-leg", o.context.supportLeg));
+  o.modelRelativeError = a.number("model-error", o.modelRelativeError);
+  o.maxRelativeStdError = a.number("max-rel-se", o.maxRelativeStdError);
   if (const auto init = a.option("initial")) {
     // name=value,... for some of the parameters; the others start from the rig.
     for (RigParameter p : o.parameters) o.initial.push_back(parameterValue(s.rig, p, o.context));

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "acquisition/scope/scope_import.h"
 #include "app/cli/command_registry.h"
 #include "calibration/impact/impact_analysis.h"
+#include "calibration/impact/scope_impact_record.h"
 #include "core/session/session.h"
 #include "core/util/error.h"
 
@@ -28,43 +28,6 @@ std::vector<std::string> splitList(const std::string& s) {
   for (std::string item; std::getline(ss, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-// The scope record's channels as an ImpactRecord: `channels` (all but the force channel
-// when empty) as responses, `force` (when named) as the hammer.
-ImpactRecord toImpactRecord(const fs::path& file, const std::vector<std::string>& channels, const std::string& force,
-                            std::vector<std::string>& warnings) {
-  const acq::ScopeRecord s = acq::importScopeCsv(file);
-  const std::string name = file.filename().string();
-  for (const auto& w : s.warnings)
-    warnings.push_back(name + (w.line ? " line " + std::to_string(w.line) : "") + ": " + w.message);
-  if (!(s.sampleInterval > 0.0)) throw InputError(name, "the record has no time base (sample interval)");
-  if (!s.uniformTime) warnings.push_back(name + ": the time column is not uniform; the nominal sample rate is used");
-  ImpactRecord r;
-  r.source = name;
-  r.sampleRate = 1.0 / s.sampleInterval;
-  auto column = [&](const std::string& ch) {
-    const auto i = s.findChannel(ch);
-    if (!i) throw InputError(name, "no channel '" + ch + "' in the record");
-    const auto& v = s.channels[*i].values;
-    Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      if (!std::isfinite(v[k]))
-        throw InputError(name, "channel " + ch + " sample " + std::to_string(k) + " is empty, clipped or not finite");
-      x[static_cast<Eigen::Index>(k)] = v[k];
-    }
-    return x;
-  };
-  std::vector<std::string> use = channels;
-  if (use.empty())
-    for (const auto& c : s.channels)
-      if (c.name != force && c.label != force) use.push_back(c.name);
-  if (use.empty()) throw InputError(name, "no response channel");
-  r.responses.resize(static_cast<Eigen::Index>(s.samples()), static_cast<Eigen::Index>(use.size()));
-  for (std::size_t c = 0; c < use.size(); ++c) r.responses.col(static_cast<Eigen::Index>(c)) = column(use[c]);
-  r.channelNames = use;
-  if (!force.empty()) r.force = column(force);
-  return r;
 }
 
 int runImpact(const cli::CliArgs& a, std::ostream& out, std::ostream&) {
@@ -93,7 +56,7 @@ int runImpact(const cli::CliArgs& a, std::ostream& out, std::ostream&) {
 
   std::vector<std::string> warnings;
   std::vector<ImpactRecord> records;
-  for (const auto& [file, ch] : inputs) records.push_back(toImpactRecord(file, ch, force, warnings));
+  for (const auto& [file, ch] : inputs) records.push_back(importImpactRecord(file, ch, force, warnings));
   const ImpactSummary s = analyseImpacts(records, o);
   for (const auto& w : s.warnings) warnings.push_back(w);
 

@@ -1,0 +1,242 @@
+#include "app/gui/impact_panel.h"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+#include <exception>
+
+#include "app/gui/background_job.h"
+#include "app/gui/plot_widget.h"
+#include "app/plot/line_plot.h"
+#include "calibration/impact/scope_impact_record.h"
+
+namespace spud::gui {
+
+namespace {
+
+QString errorHtml(const QString& message) {
+  QString html = QStringLiteral("<span style='color:#d50000'>");
+  html += message.toHtmlEscaped();
+  html += QStringLiteral("</span>");
+  return html;
+}
+
+// Every record together, as the CLI analyses them, then each record on its own.
+std::vector<ImpactPanel::Entry> analyse(const Session& s, JobContext& ctx) {
+  std::vector<cal::ImpactRecord> records;
+  std::vector<std::vector<std::string>> importWarnings;
+  const std::size_t n = s.impactTests.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ctx.cancelled()) return {};
+    ctx.report(static_cast<double>(i) / static_cast<double>(n + 1), QString::fromStdString(s.impactTests[i].record));
+    std::string field = "impact_tests[";
+    field += std::to_string(i);
+    field += "].record";
+    importWarnings.emplace_back();
+    records.push_back(cal::importImpactRecord(s.resolve(s.impactTests[i].record, field), s.impactTests[i].channels, "",
+                                              importWarnings.back()));
+  }
+  auto entry = [](QString label, const std::vector<cal::ImpactRecord>& use, const std::vector<std::string>& warnings) {
+    ImpactPanel::Entry e;
+    e.label = std::move(label);
+    try {
+      e.summary = cal::analyseImpacts(use, cal::ImpactOptions{});
+      e.summary->warnings.insert(e.summary->warnings.begin(), warnings.begin(), warnings.end());
+    } catch (const std::exception& ex) {
+      e.error = QString::fromStdString(ex.what());
+    }
+    return e;
+  };
+  std::vector<std::string> all;
+  for (const auto& w : importWarnings) all.insert(all.end(), w.begin(), w.end());
+  std::vector<ImpactPanel::Entry> out;
+  out.push_back(entry(QObject::tr("All records (as spudlab-cli impact --session)"), records, all));
+  for (std::size_t i = 0; i < n; ++i) {
+    QString label = QString::fromStdString(records[i].source);
+    label += QStringLiteral(" (");
+    for (std::size_t c = 0; c < records[i].channelNames.size(); ++c) {
+      if (c) label += QStringLiteral(", ");
+      label += QString::fromStdString(records[i].channelNames[c]);
+    }
+    label += QStringLiteral(")");
+    out.push_back(entry(label, {records[i]}, importWarnings[i]));
+  }
+  ctx.report(1.0, QObject::tr("analysed"));
+  return out;
+}
+
+plot::FigurePtr spectrumFigure(const ImpactPanel::Entry& e) {
+  const cal::ImpactSummary& s = *e.summary;
+  auto fig = std::make_shared<plot::LinePlot>();
+  fig->title = e.label.section(QStringLiteral(" ("), 0, 0);
+  fig->title += QObject::tr(": spectrum averaged over %1 hit(s) and the channels").arg(s.hits.size());
+  fig->legend = false;  // one curve; a legend box would hide the highest peak's marker
+  fig->note = QObject::tr("circled: the picked peaks");
+  fig->x.label = QStringLiteral("frequency (Hz)");
+  fig->x.log = true;
+  fig->x.max = 0.45 * s.sampleRate;  // the peak search band's top
+  fig->y.label = QStringLiteral("√(mean |X|²) (record units)");
+  fig->y.log = true;
+  plot::Series spectrum;
+  spectrum.name = QObject::tr("averaged spectrum");
+  // Line 0 (0 Hz) has no place on a log axis.
+  for (Eigen::Index k = 1; k < s.averagedPower.size(); ++k) {
+    spectrum.x.push_back(s.frequency[k]);
+    spectrum.y.push_back(std::sqrt(s.averagedPower[k]));
+  }
+  fig->x.min = 1.0;  // the peak search band's bottom (ImpactOptions::minFrequency)
+  for (const cal::ModeEstimate& m : s.modes) {
+    const long k = std::lround(m.quadraticFrequency / s.lineSpacing) - 1;  // the spectrum's line
+    if (k >= 0 && k < static_cast<long>(spectrum.x.size())) spectrum.highlight.push_back(static_cast<std::size_t>(k));
+  }
+  fig->series.push_back(std::move(spectrum));
+  return fig;
+}
+
+}  // namespace
+
+ImpactPanel::ImpactPanel(QWidget* parent) : QWidget(parent) {
+  job_ = new BackgroundJob(this);
+  status_ = new QLabel;
+  status_->setObjectName("impactStatus");
+  status_->setWordWrap(true);
+  records_ = new QListWidget;
+  records_->setObjectName("impactRecords");
+  records_->setMaximumWidth(360);
+  spectrum_ = new PlotWidget;
+  spectrum_->setObjectName("impactSpectrum");
+  peaks_ = new QTableWidget(0, 7);
+  peaks_->setObjectName("impactPeaks");
+  peaks_->setHorizontalHeaderLabels({tr("peak"), tr("natural frequency (Hz)"), tr("its SE (Hz)"), tr("damping ratio ζ (–)"),
+                                     tr("ζ SE (–)"), tr("half-power ζ (–)"), tr("spectrum peak (Hz)")});
+  peaks_->horizontalHeaderItem(1)->setToolTip(tr("Single-mode fit of each hit's spectra, mean over the hits"));
+  peaks_->horizontalHeaderItem(2)->setToolTip(tr("Standard error of that mean over the hits (the fit's own with one hit)"));
+  peaks_->horizontalHeaderItem(3)->setToolTip(tr("Viscous damping ratio from the fit, corrected for the exponential window"));
+  peaks_->horizontalHeaderItem(5)->setToolTip(tr("From the −3 dB bandwidth of the averaged spectrum, window-corrected"));
+  peaks_->horizontalHeaderItem(6)->setToolTip(tr("Log-parabola peak of the averaged spectrum (the damped peak)"));
+  peaks_->horizontalHeader()->setStretchLastSection(true);
+  peaks_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  peaks_->verticalHeader()->hide();
+  warnings_ = new QLabel;
+  warnings_->setWordWrap(true);
+
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(spectrum_);
+  auto* below = new QWidget;
+  auto* belowL = new QVBoxLayout(below);
+  belowL->setContentsMargins(0, 0, 0, 0);
+  belowL->addWidget(peaks_);
+  belowL->addWidget(warnings_);
+  right->addWidget(below);
+  right->setStretchFactor(0, 3);
+  right->setStretchFactor(1, 1);
+  auto* listBox = new QGroupBox(tr("Impact records"));
+  (new QVBoxLayout(listBox))->addWidget(records_);
+  auto* body = new QHBoxLayout;
+  body->addWidget(listBox);
+  body->addWidget(right, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(status_);
+  layout->addLayout(body, 1);
+
+  connect(records_, &QListWidget::currentRowChanged, this, &ImpactPanel::showEntry);
+  connect(job_, &BackgroundJob::progress, this, [this](double, const QString& t) { status_->setText(tr("Reading %1…").arg(t)); });
+  connect(job_, &BackgroundJob::finished, this, [this] {
+    if (queued_) {  // the session changed meanwhile: its records, not these
+      const Session s = std::move(*queued_);
+      queued_.reset();
+      showSession(s);
+      return;
+    }
+    entries_ = std::move(*pending_);
+    records_->clear();
+    for (const Entry& e : entries_) records_->addItem(e.label);
+    status_->setText(tr("%1 impact record(s) analysed with the options of spudlab-cli impact.").arg(entries_.size() - 1));
+    selectEntry(0);
+    emit analysed(entries_.front().summary.has_value());
+  });
+  connect(job_, &BackgroundJob::failed, this, [this](const QString& m) {
+    if (queued_) {
+      const Session s = std::move(*queued_);
+      queued_.reset();
+      showSession(s);
+      return;
+    }
+    showPlaceholder(m);
+    status_->setText(errorHtml(m));
+    emit analysed(false);
+  });
+  showPlaceholder(placeholderText());
+}
+
+QString ImpactPanel::statusText() const { return status_->text(); }
+
+QString ImpactPanel::placeholderText() const {
+  return tr("This session has no impact tests (impact_tests in session.json): no natural frequencies or damping "
+            "ratios to show.");
+}
+
+void ImpactPanel::showSession(const Session& s) {
+  if (job_->running()) {
+    queued_ = s;
+    return;
+  }
+  showPlaceholder(s.impactTests.empty() ? placeholderText() : tr("Analysing the impact records…"));
+  if (s.impactTests.empty()) return;
+  pending_ = std::make_shared<std::vector<Entry>>();
+  auto out = pending_;
+  job_->start(tr("Impact analysis"), [s, out](JobContext& ctx) { *out = analyse(s, ctx); });
+}
+
+void ImpactPanel::selectEntry(int index) {
+  if (index >= 0 && index < records_->count()) records_->setCurrentRow(index);
+}
+
+void ImpactPanel::showEntry(int index) {
+  peaks_->setRowCount(0);
+  warnings_->clear();
+  if (index < 0 || index >= static_cast<int>(entries_.size())) return;
+  const Entry& e = entries_[static_cast<std::size_t>(index)];
+  if (!e.summary) {
+    spectrum_->setFigure(nullptr);
+    spectrum_->setPlaceholder(e.error);
+    warnings_->setText(errorHtml(e.error));
+    return;
+  }
+  spectrum_->setFigure(spectrumFigure(e));
+  const auto& modes = e.summary->modes;
+  peaks_->setRowCount(static_cast<int>(modes.size()));
+  for (int r = 0; r < peaks_->rowCount(); ++r) {
+    const cal::ModeEstimate& m = modes[static_cast<std::size_t>(r)];
+    const double values[] = {static_cast<double>(r + 1), m.frequency, m.uncertainty, m.dampingRatio, m.dampingUncertainty,
+                             m.halfPowerDampingRatio, m.quadraticFrequency};
+    for (int c = 0; c < 7; ++c) {
+      const bool measurable = !(c == 5 && values[c] < 0);  // a negative half-power ratio: not measurable
+      auto* item = new QTableWidgetItem(measurable ? QString::number(values[c], 'g', c == 0 ? 3 : 7) : tr("not measurable"));
+      item->setData(Qt::UserRole, values[c]);
+      peaks_->setItem(r, c, item);
+    }
+  }
+  peaks_->resizeColumnsToContents();
+  QStringList w;
+  for (const std::string& s : e.summary->warnings) w << QString::fromStdString(s);
+  warnings_->setText(w.join(QLatin1Char('\n')));
+}
+
+void ImpactPanel::showPlaceholder(const QString& text) {
+  entries_.clear();
+  records_->clear();
+  peaks_->setRowCount(0);
+  warnings_->clear();
+  status_->setText(text);
+  spectrum_->setFigure(nullptr);
+  spectrum_->setPlaceholder(text);
+}
+
+}  // namespace spud::gui
