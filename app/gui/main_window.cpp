@@ -16,6 +16,8 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "app/gui/calibration_page.h"
+#include "app/gui/diagnosis_page.h"
 #include "app/gui/excitation_page.h"
 #include "app/gui/identification_page.h"
 #include "app/gui/import_page.h"
@@ -42,8 +44,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   rigPage_ = new RigPage(doc_);
   excitationPage_ = new ExcitationPage(doc_);
   importPage_ = new ImportPage(doc_);
+  calibrationPage_ = new CalibrationPage(doc_);
   modesPage_ = new ModesPage(doc_);
   identificationPage_ = new IdentificationPage(doc_);
+  diagnosisPage_ = new DiagnosisPage(doc_);
   campaignPage_ = new CampaignPage(doc_);
 
   nav_ = new QListWidget;
@@ -54,8 +58,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                                 {rigPage_, tr("Rig")},
                                                 {excitationPage_, tr("Excitation")},
                                                 {importPage_, tr("Import")},
+                                                {calibrationPage_, tr("Calibration")},
                                                 {modesPage_, tr("Modes")},
                                                 {identificationPage_, tr("Identification")},
+                                                {diagnosisPage_, tr("Diagnosis")},
                                                 {campaignPage_, tr("Campaign")}};
   for (const auto& [w, name] : pages) {
     w->setObjectName(name.toLower() + "Page");

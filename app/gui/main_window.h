@@ -17,6 +17,8 @@ class CampaignPage;
 class ExcitationPage;
 class ImportPage;
 class ModesPage;
+class CalibrationPage;
+class DiagnosisPage;
 class IdentificationPage;
 class RigPage;
 class SessionDocument;
@@ -48,8 +50,10 @@ class MainWindow : public QMainWindow {
   RigPage* rigPage() const { return rigPage_; }
   ExcitationPage* excitationPage() const { return excitationPage_; }
   ImportPage* importPage() const { return importPage_; }
+  CalibrationPage* calibrationPage() const { return calibrationPage_; }
   ModesPage* modesPage() const { return modesPage_; }
   IdentificationPage* identificationPage() const { return identificationPage_; }
+  DiagnosisPage* diagnosisPage() const { return diagnosisPage_; }
   CampaignPage* campaignPage() const { return campaignPage_; }
   RecoveryStore* recovery() const { return recovery_; }
 
@@ -78,8 +82,10 @@ class MainWindow : public QMainWindow {
   RigPage* rigPage_;
   ExcitationPage* excitationPage_;
   ImportPage* importPage_;
+  CalibrationPage* calibrationPage_;
   ModesPage* modesPage_;
   IdentificationPage* identificationPage_;
+  DiagnosisPage* diagnosisPage_;
   CampaignPage* campaignPage_;
   RecoveryStore* recovery_;
   QMenu* recentMenu_ = nullptr;

@@ -25,6 +25,7 @@ class ScreenshotTour : public QObject {
  private:
   void step();
   void shoot(const QString& name);
+  void show(const QString& page);
   MainWindow* w_;
   QString out_, scope_;
   int stage_ = 0;

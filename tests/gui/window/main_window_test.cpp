@@ -48,7 +48,8 @@ class MainWindowTest : public QObject {
     QVERIFY(!w.document()->isModified());
     w.resize(1200, 800);
     w.show();
-    QCOMPARE(w.pageNames(), QStringList({"Session", "Rig", "Excitation", "Import", "Modes", "Identification", "Campaign"}));
+    QCOMPARE(w.pageNames(), QStringList({"Session", "Rig", "Excitation", "Import", "Calibration", "Modes", "Identification",
+                                       "Diagnosis", "Campaign"}));
     for (int i = 0; i < w.pageCount(); ++i) {
       w.showPage(i);
       QCOMPARE(w.currentPage(), i);
