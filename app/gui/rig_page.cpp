@@ -143,6 +143,7 @@ RigPage::RigPage(SessionDocument* doc, QWidget* parent) : QWidget(parent), doc_(
     commit(tr("Edit leg %1 %2").arg(r + 1).arg(QString::fromUtf8(kLegHeaders[c])));
   });
   connect(doc_, &SessionDocument::rigChanged, this, &RigPage::reload);
+  connect(doc_, &SessionDocument::channelsChanged, this, &RigPage::updateDrawing);  // the sensor marks
   connect(doc_, &SessionDocument::sessionReplaced, this, &RigPage::reload);
   reload();
 }

@@ -2,7 +2,7 @@
 
 #include <QDir>
 
-#include "app/gui/rig_edit_command.h"
+#include "app/gui/snapshot_edit_command.h"
 #include "core/model/builtin_rigs.h"
 #include "core/util/error.h"
 
@@ -69,7 +69,17 @@ void SessionDocument::saveAs(const QString& folder) {
 }
 
 void SessionDocument::setRig(const RigSpec& rig, const QString& what) {
-  undo_.push(new RigEditCommand(this, session_.rig, rig, what));
+  undo_.push(new SnapshotEditCommand<RigSpec, 1>([this](const RigSpec& r) { applyRig(r); }, session_.rig, rig, what));
+}
+
+void SessionDocument::setChannels(const std::vector<ChannelSpec>& channels, const QString& what) {
+  undo_.push(new SnapshotEditCommand<std::vector<ChannelSpec>, 2>(
+      [this](const std::vector<ChannelSpec>& c) { applyChannels(c); }, session_.channels, channels, what));
+}
+
+void SessionDocument::applyChannels(const std::vector<ChannelSpec>& channels) {
+  session_.channels = channels;
+  emit channelsChanged();
 }
 
 void SessionDocument::applyRig(const RigSpec& rig) {

@@ -7,25 +7,14 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
-#include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "app/gui/channel_map_editor.h"
 #include "app/gui/recent_sessions.h"
 #include "app/gui/session_document.h"
 #include "core/model/builtin_rigs.h"
 
 namespace spud::gui {
-
-namespace {
-
-QString locationText(const Location& l, const RigSpec& rig) {
-  if (l.isHull()) return "hull";
-  const QString id = l.leg >= 0 && l.leg < static_cast<int>(rig.legs.size()) ? QString::fromStdString(rig.legs[l.leg].id)
-                                                                             : QString::number(l.leg);
-  return QString("leg %1, %2 m").arg(id).arg(l.height, 0, 'g', 4);
-}
-
-}  // namespace
 
 SessionPage::SessionPage(SessionDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* layout = new QVBoxLayout(this);
@@ -61,11 +50,7 @@ SessionPage::SessionPage(SessionDocument* doc, QWidget* parent) : QWidget(parent
   auto* sumBox = new QGroupBox(tr("Session"));
   (new QVBoxLayout(sumBox))->addWidget(summary_);
   left->addWidget(sumBox);
-  channels_ = new QTableWidget(0, 5);
-  channels_->setObjectName("channelTable");
-  channels_->setHorizontalHeaderLabels({tr("Channel"), tr("Quantity"), tr("Location"), tr("Sensitivity"), tr("Unit")});
-  channels_->horizontalHeader()->setStretchLastSection(true);
-  channels_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  channels_ = new ChannelMapEditor(doc_);
   auto* chBox = new QGroupBox(tr("Channel map"));
   (new QVBoxLayout(chBox))->addWidget(channels_);
   left->addWidget(chBox, 1);
@@ -109,14 +94,6 @@ void SessionPage::refresh() {
                                       .arg(s.identification->bandLowHz)
                                       .arg(s.identification->bandHighHz)
                                 : tr("none")));
-  channels_->setRowCount(static_cast<int>(s.channels.size()));
-  for (int i = 0; i < static_cast<int>(s.channels.size()); ++i) {
-    const ChannelSpec& c = s.channels[i];
-    const QStringList cells{QString::fromStdString(c.channel), QString::fromStdString(c.quantity), locationText(c.at, s.rig),
-                            QString::number(c.sensitivity), QString::fromStdString(c.unit)};
-    for (int k = 0; k < cells.size(); ++k) channels_->setItem(i, k, new QTableWidgetItem(cells[k]));
-  }
-  channels_->resizeColumnsToContents();
 }
 
 }  // namespace spud::gui

@@ -6,10 +6,10 @@
 class QComboBox;
 class QLabel;
 class QListWidget;
-class QTableWidget;
 
 namespace spud::gui {
 
+class ChannelMapEditor;
 class SessionDocument;
 
 class SessionPage : public QWidget {
@@ -18,6 +18,7 @@ class SessionPage : public QWidget {
   SessionPage(SessionDocument* doc, QWidget* parent = nullptr);
   void refresh();
   void refreshRecent();
+  ChannelMapEditor* channelMap() const { return channels_; }
 
  signals:
   void newRequested(const QString& templateName);
@@ -28,7 +29,7 @@ class SessionPage : public QWidget {
  private:
   SessionDocument* doc_;
   QLabel* summary_;
-  QTableWidget* channels_;
+  ChannelMapEditor* channels_;
   QListWidget* recent_;
   QComboBox* templates_;
 };

@@ -89,6 +89,12 @@ nlohmann::json locationToJson(const Location& l);
 RigSpec parseRig(const nlohmann::json& rig, const std::string& source);
 nlohmann::json rigToJson(const RigSpec& rig);
 
+// A channel-map entry as session.json holds it (sign and delay only when set).
+nlohmann::json channelToJson(const ChannelSpec& c);
+// The checks a session file's channels get (known quantity, non-zero sensitivity, sign 1 or
+// -1, a location on the rig, unique names): InputError naming "channels[i].field".
+void validateChannelMap(const std::vector<ChannelSpec>& channels, const RigSpec& rig);
+
 // The session's manifest as writeSession writes it (unknown fields of `raw` kept).
 nlohmann::json sessionToJson(const Session& s);
 // Writes the session's manifest atomically (keeps unknown fields of `raw`).

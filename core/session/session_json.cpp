@@ -1,5 +1,6 @@
 // session.json <-> Session (../shared/spec/session-v1.md).
 #include <filesystem>
+#include <map>
 
 #include "core/session/json_fields.h"
 #include "core/session/session.h"
@@ -45,7 +46,38 @@ ChannelSpec parseChannel(const json& c, const std::string& source, const std::st
   return ch;
 }
 
+std::vector<ChannelSpec> parseChannels(const json& chans, const RigSpec& rig, const std::string& source) {
+  std::vector<ChannelSpec> out;
+  for (size_t i = 0; i < chans.size(); ++i) {
+    const std::string p = "channels[" + std::to_string(i) + "]";
+    ChannelSpec c = parseChannel(chans[i], source, p);
+    try {
+      validateLocation(rig, c.at, p + ".at");
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.where(), std::string(e.what()).substr(e.where().size() + 2));
+    }
+    for (const ChannelSpec& other : out)
+      if (other.channel == c.channel) jsonf::fail(source, p + ".channel", "channel '" + c.channel + "' is mapped twice");
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
+
+json channelToJson(const ChannelSpec& c) {
+  json j{{"channel", c.channel}, {"quantity", c.quantity}, {"at", locationToJson(c.at)}, {"sensitivity", c.sensitivity},
+         {"unit", c.unit}};
+  if (c.sign != 1.0) j["sign"] = c.sign;
+  if (c.delay != 0.0) j["delay"] = c.delay;
+  return j;
+}
+
+void validateChannelMap(const std::vector<ChannelSpec>& channels, const RigSpec& rig) {
+  json j = json::array();
+  for (const ChannelSpec& c : channels) j.push_back(channelToJson(c));
+  parseChannels(j, rig, "channel map");  // the very checks of a session file
+}
 
 fs::path Session::resolve(const std::string& relative, const std::string& field) const {
   const fs::path rel(relative);
@@ -64,19 +96,7 @@ Session parseSession(const json& j, const std::string& source) {
   s.name = jsonf::string(j, "name", "", source, "");
   s.rig = parseRig(jsonf::require(j, "rig", source, ""), source);
 
-  const json& chans = jsonf::array(j, "channels", source, "");
-  for (size_t i = 0; i < chans.size(); ++i) {
-    const std::string p = "channels[" + std::to_string(i) + "]";
-    ChannelSpec c = parseChannel(chans[i], source, p);
-    try {
-      validateLocation(s.rig, c.at, p + ".at");
-    } catch (const InputError& e) {
-      throw InputError(source + ": " + e.where(), std::string(e.what()).substr(e.where().size() + 2));
-    }
-    for (const ChannelSpec& other : s.channels)
-      if (other.channel == c.channel) jsonf::fail(source, p + ".channel", "channel '" + c.channel + "' is mapped twice");
-    s.channels.push_back(c);
-  }
+  s.channels = parseChannels(jsonf::array(j, "channels", source, ""), s.rig, source);
 
   if (j.contains("static_tests") && !j["static_tests"].is_null()) {
     const json& st = j["static_tests"];
@@ -182,6 +202,22 @@ json sessionToJson(const Session& s) {
   json rig = j.contains("rig") && j["rig"].is_object() ? j["rig"] : json::object();
   rig.update(rigToJson(s.rig));
   j["rig"] = rig;
+  // Channels edited here replace the file's; each keeps the unknown fields of the file's
+  // entry with its name (another tool's calibration date, a comment).
+  std::map<std::string, json> old;
+  if (j.contains("channels") && j["channels"].is_array())
+    for (const json& c : j["channels"])
+      if (c.is_object() && c.contains("channel") && c["channel"].is_string()) old[c["channel"].get<std::string>()] = c;
+  json channels = json::array();
+  for (const ChannelSpec& ch : s.channels) {
+    const auto it = old.find(ch.channel);
+    json c = it != old.end() ? it->second : json::object();
+    c.erase("sign");
+    c.erase("delay");
+    c.update(channelToJson(ch));
+    channels.push_back(std::move(c));
+  }
+  j["channels"] = std::move(channels);
   return j;
 }
 

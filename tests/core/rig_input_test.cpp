@@ -135,3 +135,53 @@ TEST(RigInput, WriteThenReadKeepsTheRigAndUnknownFields) {
   EXPECT_EQ(back.channels.size(), s.channels.size());
   std::filesystem::remove_all(dir);
 }
+
+TEST(RigInput, EditedChannelMapIsWrittenAndKeepsUnknownChannelFields) {
+  Session s = parseSession(defaultManifest(), "session.json");
+  ASSERT_GE(s.channels.size(), 3u);
+  s.raw["channels"][1]["calibrated_on"] = "2026-11-30";  // another tool's field on CH2
+  s.channels[1].sensitivity = 512.5;
+  s.channels[1].sign = -1.0;
+  s.channels[2].delay = 2e-5;
+  ChannelSpec extra = s.channels[0];
+  extra.channel = "CH8";
+  s.channels.push_back(extra);
+  s.channels.erase(s.channels.begin());  // CH1 removed: every later entry moves up one index
+  validateChannelMap(s.channels, s.rig);
+  const nlohmann::json j = sessionToJson(s);
+  const Session back = parseSession(j, "written");
+  ASSERT_EQ(back.channels.size(), s.channels.size());
+  for (size_t i = 0; i < s.channels.size(); ++i) {
+    EXPECT_EQ(back.channels[i].channel, s.channels[i].channel);
+    EXPECT_EQ(back.channels[i].quantity, s.channels[i].quantity);
+    EXPECT_EQ(back.channels[i].sensitivity, s.channels[i].sensitivity);
+    EXPECT_EQ(back.channels[i].sign, s.channels[i].sign);
+    EXPECT_EQ(back.channels[i].delay, s.channels[i].delay);
+    EXPECT_EQ(back.channels[i].at.leg, s.channels[i].at.leg);
+    EXPECT_EQ(back.channels[i].at.height, s.channels[i].at.height);
+  }
+  // CH2's unknown field follows CH2 to its new index, and only CH2.
+  for (const auto& c : j["channels"])
+    EXPECT_EQ(c.contains("calibrated_on"), c["channel"] == "CH2") << c;
+}
+
+TEST(RigInput, ChannelMapEditsGetTheSessionFilesChecks) {
+  const Session s = parseSession(defaultManifest(), "session.json");
+  auto refused = [&](auto edit, const std::string& field) {
+    std::vector<ChannelSpec> c = s.channels;
+    edit(c);
+    try {
+      validateChannelMap(c, s.rig);
+      ADD_FAILURE() << "accepted an edit of " << field;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  refused([](auto& c) { c[1].channel = c[0].channel; }, "channels[1].channel");
+  refused([](auto& c) { c[2].quantity = "temperature"; }, "channels[2].quantity");
+  refused([](auto& c) { c[0].sensitivity = 0.0; }, "channels[0].sensitivity");
+  refused([](auto& c) { c[1].sign = 0.5; }, "channels[1].sign");
+  refused([](auto& c) { c[1].at = Location::onLeg(9, 0.1); }, "channels[1].at");
+  refused([](auto& c) { c[1].at = Location::onLeg(0, 99.0); }, "channels[1].at");
+  EXPECT_NO_THROW(validateChannelMap(s.channels, s.rig));
+}

@@ -16,6 +16,7 @@
 
 #include "app/gui/background_job.h"
 #include "app/gui/campaign_page.h"
+#include "app/gui/channel_map_editor.h"
 #include "app/gui/excitation_page.h"
 #include "app/gui/import_page.h"
 #include "app/gui/main_window.h"
@@ -167,6 +168,51 @@ class MainWindowTest : public QObject {
     w.document()->setRig(rig, "hull mass");
     QVERIFY(!page->start());
     QVERIFY(page->statusText().contains("Save the session first"));
+  }
+
+  void channelMapEditsAreCheckedUndoableAndSaved() {
+    using spud::gui::ChannelMapEditor;
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    ChannelMapEditor* map = w.sessionPage()->channelMap();
+    const auto original = w.document()->session().channels;
+    // An accepted edit is one undo step and marks the session modified.
+    QVERIFY(map->editCell(1, ChannelMapEditor::Sensitivity, "512.5"));
+    QCOMPARE(w.document()->session().channels[1].sensitivity, 512.5);
+    QVERIFY(w.document()->isModified());
+    QVERIFY(map->editCell(1, ChannelMapEditor::Sign, "-1"));
+    QCOMPARE(w.document()->session().channels[1].sign, -1.0);
+    // What the session file would refuse is refused with the field named, and not applied.
+    QVERIFY(!map->editCell(2, ChannelMapEditor::Unit, "furlongs/fortnight"));
+    QVERIFY2(map->statusText().contains("channels[2].unit"), qPrintable(map->statusText()));
+    QCOMPARE(map->table()->item(2, ChannelMapEditor::Unit)->text(), QString::fromStdString(original[2].unit));
+    QVERIFY(!map->editCell(3, ChannelMapEditor::Channel, QString::fromStdString(original[0].channel)));
+    QVERIFY2(map->statusText().contains("mapped twice"), qPrintable(map->statusText()));
+    QVERIFY(!map->editCell(4, ChannelMapEditor::Height, "7.5"));  // above the leg
+    QVERIFY2(map->statusText().contains("channels[4].at"), qPrintable(map->statusText()));
+    QVERIFY(!map->editCell(4, ChannelMapEditor::Sensitivity, "fast"));
+    // The sensor library fills in sensitivity and unit.
+    QVERIFY(map->useSensor(4, "dytran-3293A-z"));
+    QCOMPARE(w.document()->session().channels[4].sensitivity, 529.3);
+    QCOMPARE(w.document()->session().channels[4].unit, std::string("mV/g"));
+    QVERIFY(map->addChannel());
+    QCOMPARE(map->table()->rowCount(), static_cast<int>(original.size()) + 1);
+    QVERIFY(map->removeChannel(0));
+    QCOMPARE(w.document()->session().channels.front().channel, original[1].channel);
+    // Undo walks back through every step to the file's map.
+    for (int i = 0; i < 5; ++i) w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->session().channels.size(), original.size());
+    QCOMPARE(w.document()->session().channels[1].sensitivity, original[1].sensitivity);
+    QCOMPARE(w.document()->session().channels[1].sign, original[1].sign);
+    QVERIFY(!w.document()->isModified());
+    // Redo one step, save, read back.
+    w.document()->undoStack()->redo();
+    QTemporaryDir dir;
+    QVERIFY(w.saveSessionAs(dir.filePath("s")));
+    const spud::Session back = spud::readSession(dir.filePath("s").toStdString());
+    QCOMPARE(back.channels[1].sensitivity, 512.5);
+    QCOMPARE(back.channels.size(), original.size());
   }
 
   void saveAsWritesASessionThatReadsBack() {
