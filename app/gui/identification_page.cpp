@@ -1,6 +1,7 @@
 #include "app/gui/identification_page.h"
 
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -23,6 +24,7 @@
 #include "app/gui/background_job.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "core/util/error.h"
 
 namespace spud::gui {
 namespace {
@@ -59,6 +61,25 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   records_ = new QListWidget;
   records_->setObjectName("identificationRecords");
   records_->setToolTip(tr("Shaker records to identify, one after the other"));
+  unknowns_ = new QTableWidget(0, 3);
+  unknowns_->setObjectName("identificationUnknowns");
+  unknowns_->setHorizontalHeaderLabels({tr("Unknown"), tr("Min"), tr("Max")});
+  unknowns_->horizontalHeader()->setStretchLastSection(true);
+  unknowns_->verticalHeader()->hide();
+  unknowns_->setToolTip(tr("Checked: searched between min and max (SI: N m/rad, 1/s, s); unchecked: held at the rig's value"));
+  unknowns_->setMaximumHeight(110);
+  auto band = [](double v) {
+    auto* b = new QDoubleSpinBox;
+    b->setRange(0.0, 1e5);
+    b->setDecimals(1);
+    b->setSuffix(" Hz");
+    b->setValue(v);
+    return b;
+  };
+  bandLow_ = band(200.0);
+  bandHigh_ = band(500.0);
+  bandLow_->setToolTip(tr("Lower edge of the band fitted (both domains)"));
+  bandHigh_->setToolTip(tr("Upper edge of the band fitted (both domains)"));
   runs_ = spin(1, 100, 15, tr("SSRM runs of iGAMAS per record (the study: 15)"));
   generations_ = spin(1, 1000, 100, tr("Generations per run (the study: 100; 30 individuals each)"));
   seed_ = spin(0, 1 << 30, 1, tr("Seed of the genetic search: the same seed gives the same numbers"));
@@ -85,6 +106,15 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   auto* dl = new QVBoxLayout(domains);
   dl->addWidget(time_);
   dl->addWidget(frequency_);
+  auto* problem = new QGroupBox(tr("Unknowns and band (saved with the session)"));
+  auto* pl = new QVBoxLayout(problem);
+  pl->addWidget(unknowns_);
+  auto* bandRow = new QHBoxLayout;
+  bandRow->addWidget(new QLabel(tr("Band")));
+  bandRow->addWidget(bandLow_);
+  bandRow->addWidget(new QLabel(tr("to")));
+  bandRow->addWidget(bandHigh_);
+  pl->addLayout(bandRow);
   auto* budget = new QGroupBox(tr("Search"));
   auto* form = new QFormLayout(budget);
   form->addRow(tr("Runs"), runs_);
@@ -98,6 +128,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   left->addWidget(domains);
   left->addWidget(new QLabel(tr("Records")));
   left->addWidget(records_, 1);
+  left->addWidget(problem);
   left->addWidget(budget);
   left->addLayout(buttons);
   left->addWidget(progress_);
@@ -149,11 +180,123 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   connect(cancel_, &QPushButton::clicked, this, &IdentificationPage::cancel);
   connect(doc_, &SessionDocument::sessionReplaced, this, [this] {
     cancel();  // the run's copy belongs to the session that was replaced
+    lastBounds_.clear();
     reloadRecords();
+    reloadProblem();
   });
+  connect(doc_, &SessionDocument::identificationChanged, this, &IdentificationPage::reloadProblem);
+  connect(unknowns_, &QTableWidget::cellChanged, this, &IdentificationPage::onProblemCellChanged);
+  for (QDoubleSpinBox* b : {bandLow_, bandHigh_})
+    connect(b, &QDoubleSpinBox::editingFinished, this, [this] {
+      if (!loadingProblem_) setBand(bandLow_->value(), bandHigh_->value());
+    });
   connect(job_, &BackgroundJob::finished, this, [this] { endRun(true, tr("Identification finished.")); });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) { endRun(false, m); });
   reloadRecords();
+  reloadProblem();
+}
+
+namespace {
+
+const char* const kUnknownNames[] = {"support_kr", "alpha", "beta"};
+
+// Bounds offered when an unknown is switched on that the session did not search: the
+// issue's half to double of the rig's value, from 0 for the damping coefficients.
+std::pair<double, double> defaultBounds(const std::string& name, const Session& s) {
+  const SubstructureSpec& ss = s.identification->substructure;
+  if (name == "support_kr") {
+    const double kr = s.rig.legs[static_cast<size_t>(ss.leg)].support.kr.value_or(500.0);
+    return {0.5 * kr, 2.0 * kr};
+  }
+  const bool rayleigh = s.rig.damping.type == DampingSpec::Type::Rayleigh;
+  if (name == "alpha") return {0.0, rayleigh && s.rig.damping.alpha > 0 ? 2.0 * s.rig.damping.alpha : 20.0};
+  return {0.0, rayleigh && s.rig.damping.beta > 0 ? 2.0 * s.rig.damping.beta : 2e-5};
+}
+
+}  // namespace
+
+void IdentificationPage::reloadProblem() {
+  loadingProblem_ = true;
+  const Session& s = doc_->session();
+  const bool has = s.identification.has_value();
+  unknowns_->setEnabled(has);
+  bandLow_->setEnabled(has);
+  bandHigh_->setEnabled(has);
+  unknowns_->setRowCount(has ? static_cast<int>(std::size(kUnknownNames)) : 0);
+  if (has) {
+    for (int r = 0; r < unknowns_->rowCount(); ++r) {
+      const std::string name = kUnknownNames[r];
+      const auto it = std::find_if(s.identification->unknowns.begin(), s.identification->unknowns.end(),
+                                   [&](const UnknownBounds& u) { return u.name == name; });
+      const bool searched = it != s.identification->unknowns.end();
+      std::pair<double, double> b = searched ? std::pair{it->min, it->max} : defaultBounds(name, s);
+      if (!searched && lastBounds_.count(name)) b = lastBounds_[name];
+      auto* n = new QTableWidgetItem(QString::fromStdString(name));
+      n->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+      n->setCheckState(searched ? Qt::Checked : Qt::Unchecked);
+      unknowns_->setItem(r, 0, n);
+      unknowns_->setItem(r, 1, new QTableWidgetItem(QString::number(b.first, 'g', 6)));
+      unknowns_->setItem(r, 2, new QTableWidgetItem(QString::number(b.second, 'g', 6)));
+    }
+    bandLow_->setValue(s.identification->bandLowHz);
+    bandHigh_->setValue(s.identification->bandHighHz);
+  }
+  loadingProblem_ = false;
+}
+
+bool IdentificationPage::applyProblem(const IdentificationSpec& id, const QString& what) {
+  try {
+    validateIdentification(id, doc_->session().rig);
+    std::vector<ident::Unknown> u;
+    for (const UnknownBounds& b : id.unknowns) u.push_back({b.name, b.min, b.max});
+    ident::validateUnknowns(u);
+    if (u.empty()) throw InputError("identification.unknowns", "search at least one unknown");
+  } catch (const std::exception& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    QTimer::singleShot(0, this, &IdentificationPage::reloadProblem);  // not inside the table's own signal
+    return false;
+  }
+  status_->setText(what);
+  doc_->setIdentification(id, what);
+  return true;
+}
+
+bool IdentificationPage::setUnknown(const std::string& name, bool searched, double min, double max) {
+  if (!doc_->session().identification) return false;
+  IdentificationSpec id = *doc_->session().identification;
+  auto& u = id.unknowns;
+  const auto it = std::find_if(u.begin(), u.end(), [&](const UnknownBounds& b) { return b.name == name; });
+  if (it != u.end()) lastBounds_[name] = {it->min, it->max};
+  if (it != u.end()) u.erase(it);
+  if (searched) u.push_back({name, min, max});
+  std::sort(u.begin(), u.end(), [](const UnknownBounds& a, const UnknownBounds& b) { return a.name < b.name; });  // as read
+  return applyProblem(id, searched ? tr("Search %1 in [%2, %3]").arg(QString::fromStdString(name)).arg(min).arg(max)
+                                   : tr("Hold %1 at the rig's value").arg(QString::fromStdString(name)));
+}
+
+bool IdentificationPage::setBand(double lowHz, double highHz) {
+  if (!doc_->session().identification) return false;
+  IdentificationSpec id = *doc_->session().identification;
+  if (id.bandLowHz == lowHz && id.bandHighHz == highHz) return true;
+  id.bandLowHz = lowHz;
+  id.bandHighHz = highHz;
+  return applyProblem(id, tr("Identification band %1-%2 Hz").arg(lowHz).arg(highHz));
+}
+
+void IdentificationPage::onProblemCellChanged(int row, int) {
+  if (loadingProblem_ || row < 0 || row >= unknowns_->rowCount()) return;
+  bool okMin = false, okMax = false;
+  const double min = unknowns_->item(row, 1)->text().toDouble(&okMin);
+  const double max = unknowns_->item(row, 2)->text().toDouble(&okMax);
+  const std::string name = kUnknownNames[row];
+  if (!okMin || !okMax) {
+    status_->setText(tr("identification.unknowns.%1: min and max must be numbers").arg(QString::fromStdString(name)));
+    QTimer::singleShot(0, this, &IdentificationPage::reloadProblem);
+    return;
+  }
+  // Deferred: the edit replaces the table's items, which must not happen in their signal.
+  const bool searched = unknowns_->item(row, 0)->checkState() == Qt::Checked;
+  QTimer::singleShot(0, this, [this, name, searched, min, max] { setUnknown(name, searched, min, max); });
 }
 
 void IdentificationPage::reloadRecords() {

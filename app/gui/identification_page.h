@@ -9,11 +9,13 @@
 // with standard errors and bound hits, and per domain the study's two error measures.
 #include <QElapsedTimer>
 #include <QWidget>
+#include <map>
 #include <memory>
 
 #include "app/gui/identification_run.h"
 
 class QCheckBox;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -32,6 +34,12 @@ class IdentificationPage : public QWidget {
   Q_OBJECT
  public:
   explicit IdentificationPage(SessionDocument* doc, QWidget* parent = nullptr);
+
+  // The problem (session settings, undoable edits of the document): which unknowns are
+  // searched within which bounds, and the band. Each returns whether the edit was applied;
+  // a refused one leaves the status line naming the field.
+  bool setUnknown(const std::string& name, bool searched, double min, double max);
+  bool setBand(double lowHz, double highHz);
 
   // Settings as the form holds them; setSettings fills the form (tests, quick checks).
   IdentificationSettings settings() const;
@@ -58,6 +66,9 @@ class IdentificationPage : public QWidget {
 
  private:
   void reloadRecords();
+  void reloadProblem();
+  bool applyProblem(const IdentificationSpec& id, const QString& what);
+  void onProblemCellChanged(int row, int column);
   void pollProgress();  // the 10 Hz timer: take what the worker posted, redraw
   void addResultRow(const IdentifiedRecord& r);
   void updateSummary();
@@ -71,6 +82,10 @@ class IdentificationPage : public QWidget {
   bool pendingRedraw_ = false;
   QCheckBox *time_, *frequency_;
   QListWidget* records_;
+  QTableWidget* unknowns_;
+  QDoubleSpinBox *bandLow_, *bandHigh_;
+  std::map<std::string, std::pair<double, double>> lastBounds_;  // bounds of an unknown switched off
+  bool loadingProblem_ = false;
   QSpinBox *runs_, *generations_, *seed_, *jobs_;
   QPushButton *run_, *cancel_;
   QProgressBar* progress_;

@@ -77,6 +77,17 @@ void SessionDocument::setChannels(const std::vector<ChannelSpec>& channels, cons
       [this](const std::vector<ChannelSpec>& c) { applyChannels(c); }, session_.channels, channels, what));
 }
 
+void SessionDocument::setIdentification(const IdentificationSpec& id, const QString& what) {
+  if (!session_.identification) return;  // nothing to edit: the block is made in the file
+  undo_.push(new SnapshotEditCommand<IdentificationSpec, 3>([this](const IdentificationSpec& x) { applyIdentification(x); },
+                                                            *session_.identification, id, what));
+}
+
+void SessionDocument::applyIdentification(const IdentificationSpec& id) {
+  session_.identification = id;
+  emit identificationChanged();
+}
+
 void SessionDocument::applyChannels(const std::vector<ChannelSpec>& channels) {
   session_.channels = channels;
   emit channelsChanged();

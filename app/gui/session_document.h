@@ -1,8 +1,8 @@
 #pragma once
 // The session the window edits: the spud::Session, where it lives, whether it has
 // unsaved edits, and the undo stack of its edits. Pages read it and change it only
-// through setRig() and setChannels() (undoable) so that every edit can be undone and
-// marks the document modified.
+// through setRig(), setChannels() and setIdentification() (undoable) so that every edit
+// can be undone and marks the document modified.
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -41,14 +41,19 @@ class SessionDocument : public QObject {
   // Replaces the channel map through an undoable command (validate it first:
   // validateChannelMap and the unit parser).
   void setChannels(const std::vector<ChannelSpec>& channels, const QString& what);
+  // Replaces the identification settings (unknowns, bounds, band) undoably; validate first
+  // (validateIdentification, ident::validateUnknowns). Only for a session that has them.
+  void setIdentification(const IdentificationSpec& id, const QString& what);
   // Apply without recording (used by the undo commands themselves).
   void applyRig(const RigSpec& rig);
   void applyChannels(const std::vector<ChannelSpec>& channels);
+  void applyIdentification(const IdentificationSpec& id);
 
  signals:
   void sessionReplaced();   // open / new: every page reloads
   void rigChanged();        // rig edited, undone or redone
   void channelsChanged();   // channel map edited, undone or redone
+  void identificationChanged();  // unknowns, bounds or band edited, undone or redone
   void modifiedChanged(bool modified);
   void saved(const QString& folder);
 

@@ -95,6 +95,12 @@ nlohmann::json channelToJson(const ChannelSpec& c);
 // -1, a location on the rig, unique names): InputError naming "channels[i].field".
 void validateChannelMap(const std::vector<ChannelSpec>& channels, const RigSpec& rig);
 
+// The identification block as session.json holds it, and the reader's checks of one
+// (the substructure on the rig, min < max, the band, samples, skip): InputError naming
+// "identification.field".
+nlohmann::json identificationToJson(const IdentificationSpec& id);
+void validateIdentification(const IdentificationSpec& id, const RigSpec& rig);
+
 // The session's manifest as writeSession writes it (unknown fields of `raw` kept).
 nlohmann::json sessionToJson(const Session& s);
 // Writes the session's manifest atomically (keeps unknown fields of `raw`).

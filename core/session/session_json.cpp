@@ -63,7 +63,56 @@ std::vector<ChannelSpec> parseChannels(const json& chans, const RigSpec& rig, co
   return out;
 }
 
+IdentificationSpec parseIdentification(const json& id, const RigSpec& rig, const std::string& source) {
+  const std::string p = "identification";
+  IdentificationSpec spec;
+  const json& sub = jsonf::require(id, "substructure", source, p);
+  spec.substructure.leg = jsonf::integer(sub, "leg", 0, source, p + ".substructure");
+  spec.substructure.interfaceHeight = jsonf::number(sub, "interface_height", source, p + ".substructure");
+  if (spec.substructure.leg < 0 || spec.substructure.leg >= static_cast<int>(rig.legs.size()))
+    jsonf::fail(source, p + ".substructure.leg", "leg " + std::to_string(spec.substructure.leg) + " does not exist");
+  const double L = rig.legs[spec.substructure.leg].length;
+  if (!(spec.substructure.interfaceHeight > 0.0 && spec.substructure.interfaceHeight <= L))
+    jsonf::fail(source, p + ".substructure.interface_height", "must lie on the leg, between 0 and " + std::to_string(L) + " m");
+  if (id.contains("unknowns")) {
+    const json& u = id["unknowns"];
+    jsonf::requireObject(u, source, p + ".unknowns");
+    for (auto it = u.begin(); it != u.end(); ++it) {
+      const std::string up = p + ".unknowns." + it.key();
+      UnknownBounds b{it.key(), jsonf::number(it.value(), "min", source, up), jsonf::number(it.value(), "max", source, up)};
+      if (!(b.min < b.max)) jsonf::fail(source, up, "min must be below max");
+      spec.unknowns.push_back(b);
+    }
+  }
+  const json& band = jsonf::require(id, "band_hz", source, p);
+  if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
+    jsonf::fail(source, p + ".band_hz", "expected [low, high] in Hz");
+  spec.bandLowHz = band[0].get<double>();
+  spec.bandHighHz = band[1].get<double>();
+  if (!(spec.bandLowHz >= 0.0 && spec.bandHighHz > spec.bandLowHz))
+    jsonf::fail(source, p + ".band_hz", "expected 0 <= low < high");
+  spec.samples = jsonf::integer(id, "samples", 4096, source, p);
+  if (spec.samples < 16) jsonf::fail(source, p + ".samples", "at least 16 samples are needed");
+  spec.skipSeconds = jsonf::number(id, "skip_seconds", 0.0, source, p);
+  if (spec.skipSeconds < 0.0) jsonf::fail(source, p + ".skip_seconds", "must not be negative");
+  return spec;
+}
+
 }  // namespace
+
+json identificationToJson(const IdentificationSpec& id) {
+  json unknowns = json::object();
+  for (const UnknownBounds& u : id.unknowns) unknowns[u.name] = {{"min", u.min}, {"max", u.max}};
+  return json{{"substructure", {{"leg", id.substructure.leg}, {"interface_height", id.substructure.interfaceHeight}}},
+              {"unknowns", unknowns},
+              {"band_hz", {id.bandLowHz, id.bandHighHz}},
+              {"samples", id.samples},
+              {"skip_seconds", id.skipSeconds}};
+}
+
+void validateIdentification(const IdentificationSpec& id, const RigSpec& rig) {
+  parseIdentification(identificationToJson(id), rig, "identification settings");  // the reader's checks
+}
 
 json channelToJson(const ChannelSpec& c) {
   json j{{"channel", c.channel}, {"quantity", c.quantity}, {"at", locationToJson(c.at)}, {"sensitivity", c.sensitivity},
@@ -120,41 +169,8 @@ Session parseSession(const json& j, const std::string& source) {
     }
     s.impactTests.push_back(t);
   }
-  if (j.contains("identification") && !j["identification"].is_null()) {
-    const json& id = j["identification"];
-    const std::string p = "identification";
-    IdentificationSpec spec;
-    const json& sub = jsonf::require(id, "substructure", source, p);
-    spec.substructure.leg = jsonf::integer(sub, "leg", 0, source, p + ".substructure");
-    spec.substructure.interfaceHeight = jsonf::number(sub, "interface_height", source, p + ".substructure");
-    if (spec.substructure.leg < 0 || spec.substructure.leg >= static_cast<int>(s.rig.legs.size()))
-      jsonf::fail(source, p + ".substructure.leg", "leg " + std::to_string(spec.substructure.leg) + " does not exist");
-    const double L = s.rig.legs[spec.substructure.leg].length;
-    if (!(spec.substructure.interfaceHeight > 0.0 && spec.substructure.interfaceHeight <= L))
-      jsonf::fail(source, p + ".substructure.interface_height", "must lie on the leg, between 0 and " + std::to_string(L) + " m");
-    if (id.contains("unknowns")) {
-      const json& u = id["unknowns"];
-      jsonf::requireObject(u, source, p + ".unknowns");
-      for (auto it = u.begin(); it != u.end(); ++it) {
-        const std::string up = p + ".unknowns." + it.key();
-        UnknownBounds b{it.key(), jsonf::number(it.value(), "min", source, up), jsonf::number(it.value(), "max", source, up)};
-        if (!(b.min < b.max)) jsonf::fail(source, up, "min must be below max");
-        spec.unknowns.push_back(b);
-      }
-    }
-    const json& band = jsonf::require(id, "band_hz", source, p);
-    if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
-      jsonf::fail(source, p + ".band_hz", "expected [low, high] in Hz");
-    spec.bandLowHz = band[0].get<double>();
-    spec.bandHighHz = band[1].get<double>();
-    if (!(spec.bandLowHz >= 0.0 && spec.bandHighHz > spec.bandLowHz))
-      jsonf::fail(source, p + ".band_hz", "expected 0 <= low < high");
-    spec.samples = jsonf::integer(id, "samples", 4096, source, p);
-    if (spec.samples < 16) jsonf::fail(source, p + ".samples", "at least 16 samples are needed");
-    spec.skipSeconds = jsonf::number(id, "skip_seconds", 0.0, source, p);
-    if (spec.skipSeconds < 0.0) jsonf::fail(source, p + ".skip_seconds", "must not be negative");
-    s.identification = spec;
-  }
+  if (j.contains("identification") && !j["identification"].is_null())
+    s.identification = parseIdentification(j["identification"], s.rig, source);
   const json& dyn = jsonf::array(j, "dynamic_tests", source, "");
   for (size_t i = 0; i < dyn.size(); ++i) {
     const std::string p = "dynamic_tests[" + std::to_string(i) + "]";
@@ -218,6 +234,11 @@ json sessionToJson(const Session& s) {
     channels.push_back(std::move(c));
   }
   j["channels"] = std::move(channels);
+  if (s.identification) {
+    json id = j.contains("identification") && j["identification"].is_object() ? j["identification"] : json::object();
+    id.update(identificationToJson(*s.identification));  // fields SpudLab does not know stay
+    j["identification"] = std::move(id);
+  }
   return j;
 }
 

@@ -185,3 +185,34 @@ TEST(RigInput, ChannelMapEditsGetTheSessionFilesChecks) {
   refused([](auto& c) { c[1].at = Location::onLeg(0, 99.0); }, "channels[1].at");
   EXPECT_NO_THROW(validateChannelMap(s.channels, s.rig));
 }
+
+TEST(RigInput, EditedIdentificationBlockIsWrittenCheckedAndKeepsUnknownFields) {
+  Session s = parseSession(defaultManifest(), "session.json");
+  ASSERT_TRUE(s.identification);
+  s.raw["identification"]["note"] = "bounds from the 2026-12 spring test";
+  s.identification->unknowns = {{"support_kr", 300.0, 1200.0}, {"beta", 0.0, 1e-5}};
+  s.identification->bandLowHz = 220.0;
+  validateIdentification(*s.identification, s.rig);
+  const nlohmann::json j = sessionToJson(s);
+  EXPECT_EQ(j["identification"]["note"], "bounds from the 2026-12 spring test");
+  const Session back = parseSession(j, "written");
+  ASSERT_TRUE(back.identification);
+  EXPECT_EQ(back.identification->bandLowHz, 220.0);
+  ASSERT_EQ(back.identification->unknowns.size(), 2u);  // alpha removed
+  for (const UnknownBounds& u : back.identification->unknowns)
+    EXPECT_TRUE((u.name == "support_kr" && u.min == 300.0 && u.max == 1200.0) || (u.name == "beta" && u.max == 1e-5)) << u.name;
+  EXPECT_EQ(back.identification->samples, s.identification->samples);
+  EXPECT_EQ(back.identification->skipSeconds, s.identification->skipSeconds);
+
+  IdentificationSpec bad = *s.identification;
+  bad.unknowns[0].min = 2000.0;  // above max
+  EXPECT_THROW(validateIdentification(bad, s.rig), InputError);
+  bad = *s.identification;
+  bad.bandHighHz = 100.0;  // below low
+  try {
+    validateIdentification(bad, s.rig);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("identification.band_hz"), std::string::npos) << e.what();
+  }
+}

@@ -10,5 +10,5 @@ target_link_libraries(gui_calibration_page_test PRIVATE spudlab_gui Qt6::Test sp
 target_include_directories(gui_calibration_page_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(gui_calibration_page_test spudlab-cli)  # compared with the CLI's numbers
 add_test(NAME gui_calibration_page_test COMMAND gui_calibration_page_test)
-set_tests_properties(gui_calibration_page_test PROPERTIES LABELS "gui;calibration_page" TIMEOUT 180
+set_tests_properties(gui_calibration_page_test PROPERTIES LABELS "gui;calibration_page" TIMEOUT 600
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

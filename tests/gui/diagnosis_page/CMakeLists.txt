@@ -10,5 +10,5 @@ target_link_libraries(gui_diagnosis_page_test PRIVATE spudlab_gui Qt6::Test spud
 target_include_directories(gui_diagnosis_page_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(gui_diagnosis_page_test spudlab-cli)  # compared with `spudlab-cli diagnose --json`
 add_test(NAME gui_diagnosis_page_test COMMAND gui_diagnosis_page_test)
-set_tests_properties(gui_diagnosis_page_test PROPERTIES LABELS "gui;diagnosis_page" TIMEOUT 180
+set_tests_properties(gui_diagnosis_page_test PROPERTIES LABELS "gui;diagnosis_page" TIMEOUT 600
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -171,6 +171,46 @@ class IdentificationPageTest : public QObject {
     }
   }
 
+  void unknownsAndBandAreUndoableSessionEditsThatTheRunUses() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    const auto original = doc.session().identification->unknowns;
+    QCOMPARE(original.size(), size_t(3));
+    // Hold alpha at the rig's value: a session edit, undoable, used by the next run.
+    QVERIFY(page.setUnknown("alpha", false, 0, 0));
+    QCOMPARE(doc.session().identification->unknowns.size(), size_t(2));
+    QVERIFY(doc.isModified());
+    QVERIFY(page.setBand(210.0, 480.0));
+    QCOMPARE(doc.session().identification->bandLowHz, 210.0);
+    // Refused edits name the field and change nothing.
+    QVERIFY(!page.setUnknown("support_kr", true, 900.0, 300.0));
+    QVERIFY2(page.statusText().contains("support_kr"), qPrintable(page.statusText()));
+    QVERIFY(!page.setBand(300.0, 250.0));
+    QVERIFY2(page.statusText().contains("identification.band_hz"), qPrintable(page.statusText()));
+    QCOMPARE(doc.session().identification->bandHighHz, 480.0);
+
+    IdentificationSettings s;
+    s.time = false;
+    s.records = {"F1"};
+    s.runs = 1;
+    s.generations = 5;
+    page.setSettings(s);
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(60000));
+    QCOMPARE(page.results().size(), size_t(1));
+    QCOMPARE(page.results()[0].result.parameters.alpha, doc.session().rig.damping.alpha);  // held, not searched
+
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    QCOMPARE(doc.session().identification->unknowns.size(), original.size());
+    QCOMPARE(doc.session().identification->bandLowHz, 200.0);
+    QVERIFY(!doc.isModified());
+    auto* table = page.findChild<QTableWidget*>("identificationUnknowns");
+    QCOMPARE(table->item(1, 0)->checkState(), Qt::Checked);  // the page follows the undo
+  }
+
   void sessionWithoutIdentificationBlockCannotStart() {
     SessionDocument doc;
     doc.newFromTemplate("lab-1to210");
