@@ -185,6 +185,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
     reloadProblem();
   });
   connect(doc_, &SessionDocument::identificationChanged, this, &IdentificationPage::reloadProblem);
+  connect(doc_, &SessionDocument::dynamicTestsChanged, this, &IdentificationPage::reloadRecords);
   connect(unknowns_, &QTableWidget::cellChanged, this, &IdentificationPage::onProblemCellChanged);
   for (QDoubleSpinBox* b : {bandLow_, bandHigh_})
     connect(b, &QDoubleSpinBox::editingFinished, this, [this] {

@@ -22,6 +22,7 @@
 #include "app/gui/background_job.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "app/gui/shaker_records_editor.h"
 #include "app/plot/scope_figure.h"
 
 namespace spud::gui {
@@ -72,6 +73,11 @@ ImportPage::ImportPage(SessionDocument* doc, QWidget* parent) : QWidget(parent),
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 3);
   layout->addWidget(split, 1);
+  records_ = new ShakerRecordsEditor(doc_);
+  auto* rBox = new QGroupBox(tr("Shaker records of the session (scope record and the drive WAV that made it)"));
+  (new QVBoxLayout(rBox))->addWidget(records_);
+  rBox->setMaximumHeight(220);
+  layout->addWidget(rBox);
 
   connect(openB, &QPushButton::clicked, this, [this] {
     const QStringList files = QFileDialog::getOpenFileNames(this, tr("Oscilloscope CSV exports"), doc_->folder(),

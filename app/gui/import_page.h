@@ -20,6 +20,7 @@ namespace spud::gui {
 class BackgroundJob;
 class PlotWidget;
 class SessionDocument;
+class ShakerRecordsEditor;
 
 class ImportPage : public QWidget {
   Q_OBJECT
@@ -32,6 +33,7 @@ class ImportPage : public QWidget {
   QString vendorText() const;
   QTableWidget* channelTable() const { return table_; }
   PlotWidget* plots() const { return plots_; }
+  ShakerRecordsEditor* shakerRecords() const { return records_; }
 
  signals:
   void imported(const QString& path);
@@ -49,6 +51,7 @@ class ImportPage : public QWidget {
   QListWidget* warnings_;
   QTableWidget* table_;
   PlotWidget* plots_;
+  ShakerRecordsEditor* records_;
   std::shared_ptr<acq::ScopeRecord> record_;
   std::shared_ptr<acq::ScopeRecord> pending_;
   QString pendingPath_;

@@ -88,6 +88,16 @@ void SessionDocument::applyIdentification(const IdentificationSpec& id) {
   emit identificationChanged();
 }
 
+void SessionDocument::setDynamicTests(const std::vector<DynamicTestSpec>& tests, const QString& what) {
+  undo_.push(new SnapshotEditCommand<std::vector<DynamicTestSpec>, 4>(
+      [this](const std::vector<DynamicTestSpec>& t) { applyDynamicTests(t); }, session_.dynamicTests, tests, what));
+}
+
+void SessionDocument::applyDynamicTests(const std::vector<DynamicTestSpec>& tests) {
+  session_.dynamicTests = tests;
+  emit dynamicTestsChanged();
+}
+
 void SessionDocument::applyChannels(const std::vector<ChannelSpec>& channels) {
   session_.channels = channels;
   emit channelsChanged();

@@ -44,16 +44,21 @@ class SessionDocument : public QObject {
   // Replaces the identification settings (unknowns, bounds, band) undoably; validate first
   // (validateIdentification, ident::validateUnknowns). Only for a session that has them.
   void setIdentification(const IdentificationSpec& id, const QString& what);
+  // Replaces the shaker records (label, scope record, drive WAV) undoably; validate first
+  // (validateDynamicTests).
+  void setDynamicTests(const std::vector<DynamicTestSpec>& tests, const QString& what);
   // Apply without recording (used by the undo commands themselves).
   void applyRig(const RigSpec& rig);
   void applyChannels(const std::vector<ChannelSpec>& channels);
   void applyIdentification(const IdentificationSpec& id);
+  void applyDynamicTests(const std::vector<DynamicTestSpec>& tests);
 
  signals:
   void sessionReplaced();   // open / new: every page reloads
   void rigChanged();        // rig edited, undone or redone
   void channelsChanged();   // channel map edited, undone or redone
   void identificationChanged();  // unknowns, bounds or band edited, undone or redone
+  void dynamicTestsChanged();    // shaker records added, removed, relabelled or re-paired
   void modifiedChanged(bool modified);
   void saved(const QString& folder);
 

@@ -101,6 +101,10 @@ void validateChannelMap(const std::vector<ChannelSpec>& channels, const RigSpec&
 nlohmann::json identificationToJson(const IdentificationSpec& id);
 void validateIdentification(const IdentificationSpec& id, const RigSpec& rig);
 
+// The shaker records' checks for an edited list: unique non-empty labels, record and
+// drive files inside the session folder and present (InputError "dynamic_tests[i].field").
+void validateDynamicTests(const Session& s);
+
 // The session's manifest as writeSession writes it (unknown fields of `raw` kept).
 nlohmann::json sessionToJson(const Session& s);
 // Writes the session's manifest atomically (keeps unknown fields of `raw`).

@@ -110,6 +110,22 @@ json identificationToJson(const IdentificationSpec& id) {
               {"skip_seconds", id.skipSeconds}};
 }
 
+void validateDynamicTests(const Session& s) {
+  for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
+    const DynamicTestSpec& t = s.dynamicTests[i];
+    std::string p = "dynamic_tests[";
+    p += std::to_string(i);
+    p += "]";
+    if (t.label.empty()) throw InputError(p + ".label", "every shaker record needs a label");
+    for (size_t k = 0; k < i; ++k)
+      if (s.dynamicTests[k].label == t.label) throw InputError(p + ".label", "label '" + t.label + "' is used twice");
+    if (!fs::is_regular_file(s.resolve(t.record, p + ".record")))
+      throw InputError(p + ".record", "no file '" + t.record + "' in the session folder");
+    if (!t.excitation.empty() && !fs::is_regular_file(s.resolve(t.excitation, p + ".excitation")))
+      throw InputError(p + ".excitation", "no file '" + t.excitation + "' in the session folder");
+  }
+}
+
 void validateIdentification(const IdentificationSpec& id, const RigSpec& rig) {
   parseIdentification(identificationToJson(id), rig, "identification settings");  // the reader's checks
 }
@@ -234,6 +250,22 @@ json sessionToJson(const Session& s) {
     channels.push_back(std::move(c));
   }
   j["channels"] = std::move(channels);
+  // Shaker records: each keeps the unknown fields of the file's entry for the same record.
+  std::map<std::string, json> oldDyn;
+  if (j.contains("dynamic_tests") && j["dynamic_tests"].is_array())
+    for (const json& t : j["dynamic_tests"])
+      if (t.is_object() && t.contains("record") && t["record"].is_string()) oldDyn[t["record"].get<std::string>()] = t;
+  json dynamic = json::array();
+  for (const DynamicTestSpec& t : s.dynamicTests) {
+    const auto it = oldDyn.find(t.record);
+    json d = it != oldDyn.end() ? it->second : json::object();
+    d.erase("excitation");
+    d["record"] = t.record;
+    d["label"] = t.label;
+    if (!t.excitation.empty()) d["excitation"] = t.excitation;
+    dynamic.push_back(std::move(d));
+  }
+  j["dynamic_tests"] = std::move(dynamic);
   if (s.identification) {
     json id = j.contains("identification") && j["identification"].is_object() ? j["identification"] : json::object();
     id.update(identificationToJson(*s.identification));  // fields SpudLab does not know stay

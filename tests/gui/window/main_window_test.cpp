@@ -25,6 +25,7 @@
 #include "app/gui/rig_page.h"
 #include "app/gui/session_document.h"
 #include "app/gui/session_page.h"
+#include "app/gui/shaker_records_editor.h"
 #include "pixel_stats.h"
 
 using spud::gui::MainWindow;
@@ -213,6 +214,45 @@ class MainWindowTest : public QObject {
     const spud::Session back = spud::readSession(dir.filePath("s").toStdString());
     QCOMPARE(back.channels[1].sensitivity, 512.5);
     QCOMPARE(back.channels.size(), original.size());
+  }
+
+  void shakerRecordsArePairedWithTheirDriveWavsInsideTheSessionFolder() {
+    using spud::gui::ShakerRecordsEditor;
+    QTemporaryDir dir;
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    const QString folder = dir.filePath("s");
+    QVERIFY(w.saveSessionAs(folder));
+    QVERIFY(QDir(folder).mkpath("dynamic") && QDir(folder).mkpath("excitation"));
+    for (const QString& f : {folder + "/dynamic/F01.csv", folder + "/excitation/force01.wav", dir.filePath("outside.csv")}) {
+      QFile file(f);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+    }
+    ShakerRecordsEditor* rec = w.importPage()->shakerRecords();
+    const int before = rec->table()->rowCount();
+    QVERIFY2(rec->addRecord(folder + "/dynamic/F01.csv", folder + "/excitation/force01.wav"), qPrintable(rec->statusText()));
+    const auto& tests = w.document()->session().dynamicTests;
+    QCOMPARE(rec->table()->rowCount(), before + 1);
+    QCOMPARE(tests.back().record, std::string("dynamic/F01.csv"));  // relative to the folder
+    QCOMPARE(tests.back().excitation, std::string("excitation/force01.wav"));
+    // A file outside the folder, a missing file and a label used twice are refused.
+    QVERIFY(!rec->addRecord(dir.filePath("outside.csv"), {}));
+    QVERIFY2(rec->statusText().contains("leaves the session folder"), qPrintable(rec->statusText()));
+    QVERIFY(!rec->addRecord(folder + "/dynamic/F99.csv", {}));
+    QVERIFY2(rec->statusText().contains("no file"), qPrintable(rec->statusText()));
+    QVERIFY(!rec->addRecord(folder + "/dynamic/F01.csv", {}, QString::fromStdString(tests.back().label)));
+    QVERIFY2(rec->statusText().contains("used twice"), qPrintable(rec->statusText()));
+    QVERIFY(rec->setLabel(before, "F1-repeat"));
+    QCOMPARE(w.document()->session().dynamicTests.back().label, std::string("F1-repeat"));
+    QVERIFY(w.saveSessionAs(folder));
+    const spud::Session back = spud::readSession(folder.toStdString());
+    QCOMPARE(back.dynamicTests.size(), size_t(before + 1));
+    QCOMPARE(back.dynamicTests.back().excitation, std::string("excitation/force01.wav"));
+    QCOMPARE(back.dynamicTests.back().label, std::string("F1-repeat"));
+    QVERIFY(rec->removeRecord(before));
+    w.document()->undoStack()->undo();  // the removal
+    QCOMPARE(w.document()->session().dynamicTests.size(), size_t(before + 1));
   }
 
   void saveAsWritesASessionThatReadsBack() {
