@@ -13,11 +13,14 @@
 #include <QTableWidget>
 #include <QThread>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "app/gui/background_job.h"
 #include "app/gui/diagnosis_tables.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "app/plot/bar_chart.h"
 #include "app/report/campaign_figures.h"
 #include "calibration/diagnosis/diagnosis_json.h"
 #include "calibration/diagnosis/effect_library.h"
@@ -87,12 +90,16 @@ DiagnosisPage::DiagnosisPage(SessionDocument* doc, QWidget* parent) : QWidget(pa
   location_->setWordWrap(true);
   map_ = new PlotWidget;
   map_->setObjectName("diagnosisGapMap");
+  beforeAfter_ = new PlotWidget;
+  beforeAfter_->setObjectName("diagnosisBeforeAfter");
+  beforeAfter_->setPlaceholder(tr("Select a candidate: its held-out gap per stage before and after."));
   stages_ = new QTableWidget(0, 0);
   stages_->setObjectName("diagnosisStages");
   setupStageTable(stages_);
   candidates_ = new QTableWidget(0, 0);
   candidates_->setObjectName("diagnosisCandidates");
   setupCandidateTable(candidates_);
+  connect(candidates_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showCandidate(row); });
   notes_ = new QLabel;
   notes_->setWordWrap(true);
 
@@ -118,7 +125,12 @@ DiagnosisPage::DiagnosisPage(SessionDocument* doc, QWidget* parent) : QWidget(pa
   (new QVBoxLayout(candBox))->addWidget(candidates_);
   auto* results = new QSplitter(Qt::Vertical);
   results->addWidget(stageBox);
-  results->addWidget(map_);
+  auto* pictures = new QSplitter(Qt::Horizontal);
+  pictures->addWidget(map_);
+  pictures->addWidget(beforeAfter_);
+  pictures->setStretchFactor(0, 3);
+  pictures->setStretchFactor(1, 2);
+  results->addWidget(pictures);
   results->addWidget(candBox);
   results->setStretchFactor(0, 1);
   results->setStretchFactor(1, 3);
@@ -240,6 +252,7 @@ void DiagnosisPage::showResult(const Result& r) {
   if (!map) map_->setPlaceholder(mapPlaceholder(doc_->session()));
   fillStageTable(stages_, r.report);
   fillCandidateTable(candidates_, r.report);
+  if (!r.report.candidates.empty()) showCandidate(0);
   QStringList notes;
   for (const std::string& n : r.report.notes) notes << QString::fromStdString(n);
   notes_->setText(notes.join(QLatin1Char('\n')));
@@ -259,6 +272,28 @@ void DiagnosisPage::clearResults() {
   candidates_->setRowCount(0);
   map_->setFigure(nullptr);
   map_->setPlaceholder(mapPlaceholder(doc_->session()));
+  beforeAfter_->setFigure(nullptr);
+}
+
+// The held-out gap of each stage (z: standard deviations above its noise floor) with the
+// session's model and with the candidate added: where the effect closes the gap and where
+// it does not. z <= 0.1 (at the floor) is drawn at 0.1 on the log axis.
+void DiagnosisPage::showCandidate(int row) {
+  if (!report_ || row < 0 || row >= static_cast<int>(report_->candidates.size())) return;
+  const diag::CandidateResult& c = report_->candidates[static_cast<size_t>(row)];
+  auto chart = std::make_shared<plot::BarChart>();
+  chart->title = tr("Held-out gap per stage: before and after %1").arg(QString::fromStdString(c.name()));
+  chart->xLabel = tr("stage");
+  chart->y = {tr("gap z (σ above the noise floor)"), true, 0.1, {}};
+  plot::BarGroup before{tr("session's model"), {}, {}}, after{tr("with %1").arg(QString::fromStdString(c.name())), {}, {}};
+  for (const auto& [stage, z] : c.stageZBefore) {
+    chart->categories.push_back(QString::fromStdString(stage));
+    before.values.push_back(std::max(z, 0.1));
+    const auto a = c.stageZAfter.find(stage);
+    after.values.push_back(a == c.stageZAfter.end() ? std::nan("") : std::max(a->second, 0.1));
+  }
+  chart->groups = {before, after};
+  beforeAfter_->setFigure(chart);
 }
 
 void DiagnosisPage::sessionReplaced() {

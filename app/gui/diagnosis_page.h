@@ -56,6 +56,7 @@ class DiagnosisPage : public QWidget {
   QProgressBar* progressBar() const { return progress_; }
   QLabel* verdictLabel() const { return verdict_; }
   PlotWidget* gapMap() const { return map_; }
+  PlotWidget* beforeAfterPlot() const { return beforeAfter_; }
   QTableWidget* stageTable() const { return stages_; }
   QTableWidget* candidateTable() const { return candidates_; }
   QListWidget* effectList() const { return effects_; }
@@ -70,6 +71,7 @@ class DiagnosisPage : public QWidget {
     nlohmann::ordered_json json;
   };
   void showResult(const Result& r);
+  void showCandidate(int row);
   void clearResults();
   void sessionReplaced();
   void rigChanged();
@@ -86,6 +88,7 @@ class DiagnosisPage : public QWidget {
   QLabel* status_;
   QLabel* verdict_;
   QLabel* location_;
+  PlotWidget* beforeAfter_;
   PlotWidget* map_;
   QTableWidget* stages_;
   QTableWidget* candidates_;

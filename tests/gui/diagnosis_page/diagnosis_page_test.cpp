@@ -19,6 +19,7 @@
 #include "app/gui/diagnosis_tables.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "app/plot/bar_chart.h"
 #include "app/plot/heat_map.h"
 #include "app/plot/render.h"
 #include "pixel_stats.h"
@@ -107,6 +108,22 @@ class DiagnosisPageTest : public QObject {
     int coloured = 0;
     for (double v : {0.1, 0.5, 0.9}) coloured += test::pixelsNear(img, plot::viridis(v), 20);
     QVERIFY2(coloured > 2000, qPrintable(QString::number(coloured)));
+
+    // Before / after: the top candidate's held-out gap per stage with and without it, as
+    // the core computed them; selecting another candidate shows that one.
+    const auto* ba = dynamic_cast<const plot::BarChart*>(page.beforeAfterPlot()->figure().get());
+    QVERIFY(ba);
+    const auto& top = page.report()->candidates.front();
+    QCOMPARE(ba->categories.size(), top.stageZBefore.size());
+    QCOMPARE(ba->groups.size(), size_t(2));
+    for (size_t k = 0; k < ba->categories.size(); ++k) {
+      const std::string stage = ba->categories[k].toStdString();
+      QCOMPARE(ba->groups[0].values[k], std::max(top.stageZBefore.at(stage), 0.1));
+      if (top.stageZAfter.count(stage)) QCOMPARE(ba->groups[1].values[k], std::max(top.stageZAfter.at(stage), 0.1));
+    }
+    QVERIFY(test::nonWhitePixels(plot::renderImage(*ba, {700, 420})) > 5000);
+    cands->setCurrentCell(1, 0);
+    QVERIFY(page.beforeAfterPlot()->figure().get() != ba);
   }
 
   void cancelStopsTheDiagnosisWithinTwoSeconds() {
