@@ -29,3 +29,25 @@ function(spudlab_test name)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
 endfunction()
+
+# A Qt Test executable of the desktop application, run offscreen:
+#   spudlab_gui_test(name SOURCES ... LABEL leaf TIMEOUT s [NEEDS_CLI])
+# Only with the desktop application built. NEEDS_CLI: the test runs or compares with
+# spudlab-cli, which is built first. Tests include ../pixel_stats.h (tests/gui/).
+function(spudlab_gui_test name)
+  cmake_parse_arguments(T "NEEDS_CLI" "LABEL;TIMEOUT" "SOURCES" ${ARGN})
+  if(NOT SPUDLAB_BUILD_GUI)
+    return()
+  endif()
+  find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE spudlab_gui Qt6::Test spudlab_testsupport)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  if(T_NEEDS_CLI)
+    add_dependencies(${name} spudlab-cli)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "gui;${T_LABEL}" TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()

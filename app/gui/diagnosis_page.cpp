@@ -19,6 +19,7 @@
 #include "app/gui/background_job.h"
 #include "app/gui/diagnosis_tables.h"
 #include "app/gui/plot_widget.h"
+#include "app/gui/status_text.h"
 #include "app/gui/session_document.h"
 #include "app/plot/bar_chart.h"
 #include "app/report/campaign_figures.h"
@@ -28,13 +29,6 @@
 namespace spud::gui {
 
 namespace {
-
-QString errorHtml(const QString& message) {
-  QString html = QStringLiteral("<span style='color:#d50000'>");
-  html += message.toHtmlEscaped();
-  html += QStringLiteral("</span>");
-  return html;
-}
 
 QString mapPlaceholder(const Session& s) {
   return s.dynamicTests.empty()

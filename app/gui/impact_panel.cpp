@@ -13,19 +13,13 @@
 
 #include "app/gui/background_job.h"
 #include "app/gui/plot_widget.h"
+#include "app/gui/status_text.h"
 #include "app/plot/line_plot.h"
 #include "calibration/impact/scope_impact_record.h"
 
 namespace spud::gui {
 
 namespace {
-
-QString errorHtml(const QString& message) {
-  QString html = QStringLiteral("<span style='color:#d50000'>");
-  html += message.toHtmlEscaped();
-  html += QStringLiteral("</span>");
-  return html;
-}
 
 // Every record together, as the CLI analyses them, then each record on its own.
 std::vector<ImpactPanel::Entry> analyse(const Session& s, JobContext& ctx) {

@@ -12,6 +12,7 @@
 
 #include "app/gui/background_job.h"
 #include "app/gui/session_document.h"
+#include "app/gui/status_text.h"
 #include "calibration/model/session_calibration.h"
 #include "core/util/error.h"
 
@@ -23,13 +24,6 @@ struct ModelCalibrationPanel::Result {
 };
 
 namespace {
-
-QString errorHtml(const QString& message) {
-  QString html = QStringLiteral("<span style='color:#d50000'>");
-  html += message.toHtmlEscaped();
-  html += QStringLiteral("</span>");
-  return html;
-}
 
 bool hasMeasurements(const Session& s) { return s.staticTests.legsFile || !s.impactTests.empty(); }
 

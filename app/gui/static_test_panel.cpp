@@ -13,17 +13,11 @@
 #include <exception>
 
 #include "app/gui/plot_widget.h"
+#include "app/gui/status_text.h"
 
 namespace spud::gui {
 
 namespace {
-
-QString errorHtml(const QString& message) {
-  QString html = QStringLiteral("<span style='color:#d50000'>");
-  html += message.toHtmlEscaped();
-  html += QStringLiteral("</span>");
-  return html;
-}
 
 QTableWidget* makeTable(const QString& objectName) {
   auto* t = new QTableWidget(0, 0);
