@@ -30,6 +30,13 @@ CalibrationPage::CalibrationPage(SessionDocument* doc, QWidget* parent) : QWidge
   layout->addWidget(tabs_);
   connect(doc_, &SessionDocument::sessionReplaced, this, &CalibrationPage::reload);
   connect(doc_, &SessionDocument::rigChanged, model_, &ModelCalibrationPanel::rigChanged);
+  // Peaks picked on the spectrum are session edits (undoable); every consumer re-reads them.
+  connect(impact_, &ImpactPanel::peakHintsChosen, doc_,
+          [this](const std::vector<double>& h, const QString& what) { doc_->setImpactPeakHints(h, what); });
+  connect(doc_, &SessionDocument::impactPeaksChanged, this, [this] {
+    impact_->showSession(doc_->session());
+    model_->sessionReplaced();  // its measurements changed
+  });
   reload();
 }
 

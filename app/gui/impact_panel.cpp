@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QListWidget>
 #include <QSplitter>
 #include <QTableWidget>
@@ -16,6 +17,7 @@
 #include "app/gui/status_text.h"
 #include "app/plot/line_plot.h"
 #include "calibration/impact/scope_impact_record.h"
+#include "calibration/impact/session_peak_hints.h"
 
 namespace spud::gui {
 
@@ -36,11 +38,14 @@ std::vector<ImpactPanel::Entry> analyse(const Session& s, JobContext& ctx) {
     records.push_back(cal::importImpactRecord(s.resolve(s.impactTests[i].record, field), s.impactTests[i].channels, "",
                                               importWarnings.back()));
   }
-  auto entry = [](QString label, const std::vector<cal::ImpactRecord>& use, const std::vector<std::string>& warnings) {
+  const std::vector<double> hints = cal::sessionPeakHints(s);
+  auto entry = [&hints](QString label, const std::vector<cal::ImpactRecord>& use, const std::vector<std::string>& warnings) {
     ImpactPanel::Entry e;
     e.label = std::move(label);
     try {
-      e.summary = cal::analyseImpacts(use, cal::ImpactOptions{});
+      cal::ImpactOptions o;
+      o.peakHintsHz = hints;  // the technician's picks, as every other consumer uses them
+      e.summary = cal::analyseImpacts(use, o);
       e.summary->warnings.insert(e.summary->warnings.begin(), warnings.begin(), warnings.end());
     } catch (const std::exception& ex) {
       e.error = QString::fromStdString(ex.what());
@@ -71,7 +76,7 @@ plot::FigurePtr spectrumFigure(const ImpactPanel::Entry& e) {
   fig->title = e.label.section(QStringLiteral(" ("), 0, 0);
   fig->title += QObject::tr(": spectrum averaged over %1 hit(s) and the channels").arg(s.hits.size());
   fig->legend = false;  // one curve; a legend box would hide the highest peak's marker
-  fig->note = QObject::tr("circled: the picked peaks");
+  fig->note = QObject::tr("circled: the picked peaks; click near a peak to move it there");
   fig->x.label = QStringLiteral("frequency (Hz)");
   fig->x.log = true;
   fig->x.max = 0.45 * s.sampleRate;  // the peak search band's top
@@ -119,6 +124,13 @@ ImpactPanel::ImpactPanel(QWidget* parent) : QWidget(parent) {
   peaks_->verticalHeader()->hide();
   warnings_ = new QLabel;
   warnings_->setWordWrap(true);
+  auto* automatic = new QPushButton(tr("Automatic peaks"));
+  automatic->setToolTip(tr("Forget the peaks picked by hand: the analysis searches them itself"));
+  connect(automatic, &QPushButton::clicked, this, [this] { emit peakHintsChosen({}, tr("Automatic impact peaks")); });
+  connect(spectrum_, &PlotWidget::clicked, this, [this](const QPointF& at) {
+    const auto* fig = dynamic_cast<const plot::LinePlot*>(spectrum_->figure().get());
+    if (fig) pickPeakAt(fig->xAt(QRectF(spectrum_->rect()), at.x()));
+  });
 
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(spectrum_);
@@ -127,6 +139,7 @@ ImpactPanel::ImpactPanel(QWidget* parent) : QWidget(parent) {
   belowL->setContentsMargins(0, 0, 0, 0);
   belowL->addWidget(peaks_);
   belowL->addWidget(warnings_);
+  belowL->addWidget(automatic, 0, Qt::AlignLeft);
   right->addWidget(below);
   right->setStretchFactor(0, 3);
   right->setStretchFactor(1, 1);
@@ -188,6 +201,20 @@ void ImpactPanel::showSession(const Session& s) {
   job_->start(tr("Impact analysis"), [s, out](JobContext& ctx) { *out = analyse(s, ctx); });
 }
 
+bool ImpactPanel::pickPeakAt(double hz) {
+  if (shown_ < 0 || shown_ >= static_cast<int>(entries_.size()) || !entries_[shown_].summary || !(hz > 0.0)) return false;
+  std::vector<double> hints;
+  for (const cal::ModeEstimate& m : entries_[shown_].summary->modes) hints.push_back(m.quadraticFrequency);
+  if (hints.empty()) return false;
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < hints.size(); ++k)
+    if (std::abs(std::log(hints[k] / hz)) < std::abs(std::log(hints[nearest] / hz))) nearest = k;
+  const QString what = tr("Move impact peak %1 from %2 Hz to %3 Hz").arg(nearest + 1).arg(hints[nearest], 0, 'f', 3).arg(hz, 0, 'f', 3);
+  hints[nearest] = hz;
+  emit peakHintsChosen(hints, what);
+  return true;
+}
+
 void ImpactPanel::selectEntry(int index) {
   if (index >= 0 && index < records_->count()) records_->setCurrentRow(index);
 }
@@ -195,6 +222,7 @@ void ImpactPanel::selectEntry(int index) {
 void ImpactPanel::showEntry(int index) {
   peaks_->setRowCount(0);
   warnings_->clear();
+  shown_ = index;
   if (index < 0 || index >= static_cast<int>(entries_.size())) return;
   const Entry& e = entries_[static_cast<std::size_t>(index)];
   if (!e.summary) {

@@ -47,8 +47,15 @@ class ImpactPanel : public QWidget {
   QString statusText() const;
   QString placeholderText() const;
 
+  // Moves the picked peak nearest to `hz` there (a click on the spectrum) and asks for the
+  // session's picks to become the shown entry's peaks so moved (peakHintsChosen). False
+  // when nothing is shown.
+  bool pickPeakAt(double hz);
+
  signals:
   void analysed(bool ok);
+  // The technician's picks (Hz) for the session; empty: back to the automatic search.
+  void peakHintsChosen(const std::vector<double>& hintsHz, const QString& what);
 
  private:
   void showEntry(int index);
@@ -58,6 +65,7 @@ class ImpactPanel : public QWidget {
   QListWidget* records_;
   PlotWidget* spectrum_;
   QTableWidget* peaks_;
+  int shown_ = -1;
   QLabel* warnings_;
   std::vector<Entry> entries_;
   std::shared_ptr<std::vector<Entry>> pending_;

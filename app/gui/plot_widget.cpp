@@ -1,5 +1,6 @@
 #include "app/gui/plot_widget.h"
 
+#include <QMouseEvent>
 #include <QPainter>
 
 namespace spud::gui {
@@ -21,6 +22,11 @@ void PlotWidget::setPlaceholder(const QString& text) {
 }
 
 QSize PlotWidget::sizeHint() const { return figure_ ? figure_->preferredSize() : QSize(600, 400); }
+
+void PlotWidget::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton) emit clicked(e->position());
+  QWidget::mousePressEvent(e);
+}
 
 void PlotWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);

@@ -18,8 +18,12 @@ class PlotWidget : public QWidget {
   plot::FigurePtr figure() const { return figure_; }
   QSize sizeHint() const override;
 
+ signals:
+  void clicked(const QPointF& position);  // left button, widget coordinates
+
  protected:
   void paintEvent(QPaintEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
 
  private:
   plot::FigurePtr figure_;

@@ -3,6 +3,7 @@
 #include <QDir>
 
 #include "app/gui/snapshot_edit_command.h"
+#include "calibration/impact/session_peak_hints.h"
 #include "core/model/builtin_rigs.h"
 #include "core/util/error.h"
 
@@ -96,6 +97,16 @@ void SessionDocument::setDynamicTests(const std::vector<DynamicTestSpec>& tests,
 void SessionDocument::applyDynamicTests(const std::vector<DynamicTestSpec>& tests) {
   session_.dynamicTests = tests;
   emit dynamicTestsChanged();
+}
+
+void SessionDocument::setImpactPeakHints(const std::vector<double>& hintsHz, const QString& what) {
+  undo_.push(new SnapshotEditCommand<std::vector<double>, 5>([this](const std::vector<double>& h) { applyImpactPeakHints(h); },
+                                                             cal::sessionPeakHints(session_), hintsHz, what));
+}
+
+void SessionDocument::applyImpactPeakHints(const std::vector<double>& hintsHz) {
+  cal::setSessionPeakHints(session_, hintsHz);
+  emit impactPeaksChanged();
 }
 
 void SessionDocument::applyChannels(const std::vector<ChannelSpec>& channels) {

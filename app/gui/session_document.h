@@ -47,11 +47,14 @@ class SessionDocument : public QObject {
   // Replaces the shaker records (label, scope record, drive WAV) undoably; validate first
   // (validateDynamicTests).
   void setDynamicTests(const std::vector<DynamicTestSpec>& tests, const QString& what);
+  // Sets the impact analysis' picked peaks (Hz; empty: automatic) undoably.
+  void setImpactPeakHints(const std::vector<double>& hintsHz, const QString& what);
   // Apply without recording (used by the undo commands themselves).
   void applyRig(const RigSpec& rig);
   void applyChannels(const std::vector<ChannelSpec>& channels);
   void applyIdentification(const IdentificationSpec& id);
   void applyDynamicTests(const std::vector<DynamicTestSpec>& tests);
+  void applyImpactPeakHints(const std::vector<double>& hintsHz);
 
  signals:
   void sessionReplaced();   // open / new: every page reloads
@@ -59,6 +62,7 @@ class SessionDocument : public QObject {
   void channelsChanged();   // channel map edited, undone or redone
   void identificationChanged();  // unknowns, bounds or band edited, undone or redone
   void dynamicTestsChanged();    // shaker records added, removed, relabelled or re-paired
+  void impactPeaksChanged();     // impact peaks picked by hand, or back to automatic
   void modifiedChanged(bool modified);
   void saved(const QString& folder);
 

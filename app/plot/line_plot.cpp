@@ -1,6 +1,7 @@
 #include "app/plot/line_plot.h"
 
 #include <QFontMetricsF>
+#include <QImage>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,6 +77,18 @@ void drawLegend(QPainter& p, const QRectF& plot, const std::vector<Series>& seri
 
 std::pair<double, double> LinePlot::xRange() const { return range(x, series, true); }
 std::pair<double, double> LinePlot::yRange() const { return range(y, series, false); }
+
+double LinePlot::xAt(const QRectF& area, double px) const {
+  // The same layout as draw(): the margins depend on the tick labels' font metrics.
+  QImage scratch(1, 1, QImage::Format_ARGB32_Premultiplied);
+  QPainter p(&scratch);
+  const auto [x0, x1] = xRange();
+  const auto [y0, y1] = yRange();
+  std::vector<QString> yLabels;
+  for (const Tick& t : axisTicks(y, y0, y1, area.height() * 0.75, 40)) yLabels.push_back(t.label);
+  const QRectF plot = plotRect(p, area, FrameText{title, note, x.label, y.label}, yLabels);
+  return AxisMap(x0, x1, plot.left(), plot.right(), x.log).inverse(px);
+}
 
 void LinePlot::draw(QPainter& p, const QRectF& area) const {
   p.save();

@@ -43,6 +43,8 @@ class LinePlot : public Figure {
 
   // The ranges the plot uses for its data (after padding); exposed for tests and cursors.
   std::pair<double, double> xRange() const;
+  // The x value under pixel column `px` when the plot is drawn into `area` (for clicks).
+  double xAt(const QRectF& area, double px) const;
   std::pair<double, double> yRange() const;
 };
 

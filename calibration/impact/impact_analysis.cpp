@@ -154,7 +154,22 @@ ImpactSummary analyseImpacts(const std::vector<ImpactRecord>& records, const Imp
   ps.floorRatio = o.peakFloorRatio;
   ps.prominence = o.peakProminence;
   ps.maxPeaks = o.maxModes;
-  const auto peaks = findPeaks(s.averagedPower, ps);
+  std::vector<Eigen::Index> peaks;
+  if (o.peakHintsHz.empty()) {
+    peaks = findPeaks(s.averagedPower, ps);
+  } else {
+    for (double h : o.peakHintsHz) {
+      if (!(h > 0.0 && h < 0.5 * fs))
+        throw InputError("impact peak hints", "a picked peak at " + num("%.6g", h) + " Hz is outside 0 .. " + num("%.6g", 0.5 * fs) + " Hz");
+      const Eigen::Index w = std::max<Eigen::Index>(3 * o.zeroPadFactor, static_cast<Eigen::Index>(std::lround(0.02 * h / df)));
+      const Eigen::Index c = static_cast<Eigen::Index>(std::lround(h / df));
+      const Eigen::Index lo = std::max<Eigen::Index>(1, c - w), hi = std::min<Eigen::Index>(s.averagedPower.size() - 2, c + w);
+      Eigen::Index best = lo;
+      for (Eigen::Index k = lo; k <= hi; ++k)
+        if (s.averagedPower[k] > s.averagedPower[best]) best = k;
+      if (std::find(peaks.begin(), peaks.end(), best) == peaks.end()) peaks.push_back(best);
+    }
+  }
   if (peaks.empty())
     throw NumericalError("impact: the averaged spectrum has no peak between " + num("%.3g", o.minFrequency) + " and " +
                          num("%.3g", fMax) + " Hz standing " + num("%.3g", o.peakFloorRatio) +

@@ -31,6 +31,10 @@ struct ImpactOptions {
   double peakThreshold = 0.01;         // a peak needs this fraction of the largest peak's power
   double peakFloorRatio = 10.0;        // and this multiple of the band's median power (noise floor)
   double peakProminence = 4.0;         // and this multiple of its higher valley (peak_estimators.h)
+  // Peaks picked by the technician (Hz; session "impact_analysis.peak_hints_hz"): when
+  // given, each mode is the averaged spectrum's largest line within 2% (at least 3 lines
+  // of the analysis resolution) of a hint, instead of the automatic search.
+  std::vector<double> peakHintsHz;
   bool IsValid(std::string* error) const;
 };
 

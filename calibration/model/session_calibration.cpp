@@ -8,6 +8,7 @@
 
 #include "acquisition/scope/scope_import.h"
 #include "calibration/impact/impact_analysis.h"
+#include "calibration/impact/session_peak_hints.h"
 #include "calibration/static/leg_calibration.h"
 #include "calibration/static/legs_csv.h"
 #include "core/util/atomic_file.h"
@@ -139,7 +140,9 @@ SessionMeasurements measurementsFromSession(const Session& s, const SessionMeasu
       records.push_back(readImpactRecord(s.resolve(s.impactTests[i].record, field), s.impactTests[i].channels, field,
                                          r.warnings));
     }
-    const ImpactSummary sum = analyseImpacts(records, ImpactOptions{});
+    ImpactOptions io;
+    io.peakHintsHz = sessionPeakHints(s);  // the technician's picks, when the session has them
+    const ImpactSummary sum = analyseImpacts(records, io);
     for (const auto& w : sum.warnings) r.warnings.push_back("impact: " + w);
     for (std::size_t k = 0; k < sum.modes.size(); ++k) {
       const ModeEstimate& m = sum.modes[k];

@@ -13,6 +13,7 @@
 #include "app/cli/command_registry.h"
 #include "calibration/impact/impact_analysis.h"
 #include "calibration/impact/scope_impact_record.h"
+#include "calibration/impact/session_peak_hints.h"
 #include "core/session/session.h"
 #include "core/util/error.h"
 
@@ -33,8 +34,10 @@ std::vector<std::string> splitList(const std::string& s) {
 int runImpact(const cli::CliArgs& a, std::ostream& out, std::ostream&) {
   std::vector<std::pair<fs::path, std::vector<std::string>>> inputs;
   const std::vector<std::string> channels = splitList(a.option("channels", ""));
+  std::vector<double> hints;  // the session's picked peaks, if any
   if (const auto session = a.option("session")) {
     const Session s = readSession(*session);
+    hints = cal::sessionPeakHints(s);
     for (std::size_t i = 0; i < s.impactTests.size(); ++i)
       inputs.emplace_back(s.resolve(s.impactTests[i].record, "impact_tests[" + std::to_string(i) + "].record"),
                           channels.empty() ? s.impactTests[i].channels : channels);
@@ -52,6 +55,7 @@ int runImpact(const cli::CliArgs& a, std::ostream& out, std::ostream&) {
   o.minFrequency = a.number("fmin", 1.0);
   o.maxFrequency = a.number("fmax", 0.0);
   o.maxModes = static_cast<int>(a.integer("modes", 3));
+  o.peakHintsHz = hints;
   const std::string force = a.option("force", "");
 
   std::vector<std::string> warnings;

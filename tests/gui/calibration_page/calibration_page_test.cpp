@@ -12,6 +12,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QListWidget>
+#include <QTabWidget>
 #include <QTest>
 
 #include <nlohmann/json.hpp>
@@ -23,10 +24,12 @@
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "app/gui/static_test_panel.h"
+#include "app/plot/line_plot.h"
 #include "app/plot/plot_style.h"
 #include "app/plot/render.h"
 #include "calibration/impact/impact_analysis.h"
 #include "calibration/impact/scope_impact_record.h"
+#include "calibration/impact/session_peak_hints.h"
 #include "calibration/static/leg_calibration.h"
 #include "calibration/static/legs_csv.h"
 #include "calibration/static/spring_calibration.h"
@@ -273,6 +276,58 @@ class CalibrationPageTest : public QObject {
     QCOMPARE(peaks->rowCount(), static_cast<int>(one.modes.size()));
     QCOMPARE(userValue(peaks, 0, 1), one.modes[0].frequency);
     QVERIFY(ip->spectrumPlot()->figure());
+  }
+
+  void aPeakMovedOnTheSpectrumIsASessionEditEveryConsumerUses() {
+    SessionDocument doc;
+    doc.open(demoFolder());
+    CalibrationPage page(&doc);
+    gui::ImpactPanel* ip = page.impactPanel();
+    QSignalSpy analysed(ip, &gui::ImpactPanel::analysed);
+    QVERIFY(analysed.wait(20000));
+    const std::vector<cal::ModeEstimate> automatic = ip->entries().at(0).summary->modes;
+    QCOMPARE(automatic.size(), size_t(2));
+    // A click at 150 Hz moves the nearest peak (the ~255 Hz one, on a log axis) there.
+    QVERIFY(ip->pickPeakAt(150.0));
+    const std::vector<double> hints = cal::sessionPeakHints(doc.session());
+    QCOMPARE(hints.size(), size_t(2));
+    QCOMPARE(hints[1], 150.0);
+    QVERIFY(doc.isModified());
+    QVERIFY(analysed.wait(20000));
+    const auto& moved = ip->entries().at(0).summary->modes;
+    QCOMPARE(moved.size(), size_t(2));
+    QVERIFY2(std::abs(moved[1].quadraticFrequency - 150.0) < 3.0, qPrintable(QString::number(moved[1].quadraticFrequency)));
+    QVERIFY(std::abs(moved[0].frequency - automatic[0].frequency) < 1e-9 * automatic[0].frequency);
+    // The same picks through the library directly (what impact --session and the model
+    // calibration do with the saved session): the same numbers.
+    const Session& s = doc.session();
+    std::vector<cal::ImpactRecord> records;
+    std::vector<std::string> warnings;
+    for (std::size_t i = 0; i < s.impactTests.size(); ++i)
+      records.push_back(cal::importImpactRecord(s.resolve(s.impactTests[i].record, "record"), s.impactTests[i].channels, "", warnings));
+    cal::ImpactOptions o;
+    o.peakHintsHz = hints;
+    const cal::ImpactSummary direct = cal::analyseImpacts(records, o);
+    QCOMPARE(direct.modes[1].frequency, moved[1].frequency);
+    QCOMPARE(sessionToJson(s)["impact_analysis"]["peak_hints_hz"].size(), size_t(2));  // saved with the session
+    // Undo: the automatic peaks again.
+    doc.undoStack()->undo();
+    QVERIFY(cal::sessionPeakHints(doc.session()).empty());
+    QVERIFY(analysed.wait(20000));
+    QCOMPARE(ip->entries().at(0).summary->modes[1].frequency, automatic[1].frequency);
+    QVERIFY(!doc.isModified());
+    // A real click on the drawn spectrum picks the frequency under the pointer.
+    page.resize(1100, 700);
+    page.show();
+    page.tabs()->setCurrentWidget(ip);
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    gui::PlotWidget* plotW = ip->spectrumPlot();
+    const QPoint at(plotW->width() / 2, plotW->height() / 2);
+    const double expected = dynamic_cast<const plot::LinePlot&>(*plotW->figure()).xAt(QRectF(plotW->rect()), at.x());
+    QTest::mouseClick(plotW, Qt::LeftButton, {}, at);
+    const std::vector<double> clicked = cal::sessionPeakHints(doc.session());
+    QVERIFY(std::find(clicked.begin(), clicked.end(), expected) != clicked.end());
+    QVERIFY(expected > 1.0 && expected < 1000.0);
   }
 
   void modelCalibrationDryRunWritesNothingAndAppliesUndoably() {
