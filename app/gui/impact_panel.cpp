@@ -127,9 +127,19 @@ ImpactPanel::ImpactPanel(QWidget* parent) : QWidget(parent) {
   auto* automatic = new QPushButton(tr("Automatic peaks"));
   automatic->setToolTip(tr("Forget the peaks picked by hand: the analysis searches them itself"));
   connect(automatic, &QPushButton::clicked, this, [this] { emit peakHintsChosen({}, tr("Automatic impact peaks")); });
-  connect(spectrum_, &PlotWidget::clicked, this, [this](const QPointF& at) {
+  // Press and release at the same place: a click (the nearest pick moves there); apart: a
+  // drag (the pick nearest to where it started moves to where it ended).
+  auto hzAt = [this](const QPointF& at) {
     const auto* fig = dynamic_cast<const plot::LinePlot*>(spectrum_->figure().get());
-    if (fig) pickPeakAt(fig->xAt(QRectF(spectrum_->rect()), at.x()));
+    return fig ? fig->xAt(QRectF(spectrum_->rect()), at.x()) : 0.0;
+  };
+  connect(spectrum_, &PlotWidget::clicked, this, [this, hzAt](const QPointF& at) { pressedHz_ = hzAt(at); });
+  connect(spectrum_, &PlotWidget::released, this, [this, hzAt](const QPointF& at) {
+    const double hz = hzAt(at);
+    if (!(pressedHz_ > 0.0 && hz > 0.0)) return;
+    if (std::abs(std::log(hz / pressedHz_)) < 0.005) pickPeakAt(hz);
+    else movePeak(pressedHz_, hz);
+    pressedHz_ = 0.0;
   });
 
   auto* right = new QSplitter(Qt::Vertical);
@@ -190,6 +200,11 @@ QString ImpactPanel::placeholderText() const {
 }
 
 void ImpactPanel::showSession(const Session& s) {
+  try {
+    sessionHints_ = cal::sessionPeakHints(s);
+  } catch (const std::exception&) {
+    sessionHints_.clear();  // the analysis reports the bad field
+  }
   if (job_->running()) {
     queued_ = s;
     return;
@@ -201,14 +216,19 @@ void ImpactPanel::showSession(const Session& s) {
   job_->start(tr("Impact analysis"), [s, out](JobContext& ctx) { *out = analyse(s, ctx); });
 }
 
-bool ImpactPanel::pickPeakAt(double hz) {
-  if (shown_ < 0 || shown_ >= static_cast<int>(entries_.size()) || !entries_[shown_].summary || !(hz > 0.0)) return false;
-  std::vector<double> hints;
-  for (const cal::ModeEstimate& m : entries_[shown_].summary->modes) hints.push_back(m.quadraticFrequency);
+bool ImpactPanel::pickPeakAt(double hz) { return movePeak(hz, hz); }
+
+bool ImpactPanel::movePeak(double fromHz, double hz) {
+  if (!(fromHz > 0.0) || shown_ < 0 || shown_ >= static_cast<int>(entries_.size()) || !entries_[shown_].summary || !(hz > 0.0)) return false;
+  // The session's picks when it has them (a pick stays where the technician put it), else
+  // the peaks the search found.
+  std::vector<double> hints = sessionHints_;
+  if (hints.empty())
+    for (const cal::ModeEstimate& m : entries_[shown_].summary->modes) hints.push_back(m.quadraticFrequency);
   if (hints.empty()) return false;
   std::size_t nearest = 0;
   for (std::size_t k = 1; k < hints.size(); ++k)
-    if (std::abs(std::log(hints[k] / hz)) < std::abs(std::log(hints[nearest] / hz))) nearest = k;
+    if (std::abs(std::log(hints[k] / fromHz)) < std::abs(std::log(hints[nearest] / fromHz))) nearest = k;
   const QString what = tr("Move impact peak %1 from %2 Hz to %3 Hz").arg(nearest + 1).arg(hints[nearest], 0, 'f', 3).arg(hz, 0, 'f', 3);
   hints[nearest] = hz;
   emit peakHintsChosen(hints, what);

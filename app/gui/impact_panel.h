@@ -51,6 +51,8 @@ class ImpactPanel : public QWidget {
   // session's picks to become the shown entry's peaks so moved (peakHintsChosen). False
   // when nothing is shown.
   bool pickPeakAt(double hz);
+  // A drag on the spectrum: the pick nearest to `fromHz` moves to `toHz`.
+  bool movePeak(double fromHz, double toHz);
 
  signals:
   void analysed(bool ok);
@@ -66,6 +68,8 @@ class ImpactPanel : public QWidget {
   PlotWidget* spectrum_;
   QTableWidget* peaks_;
   int shown_ = -1;
+  double pressedHz_ = 0.0;  // where a drag on the spectrum started
+  std::vector<double> sessionHints_;  // the picks of the session shown
   QLabel* warnings_;
   std::vector<Entry> entries_;
   std::shared_ptr<std::vector<Entry>> pending_;

@@ -28,6 +28,11 @@ void PlotWidget::mousePressEvent(QMouseEvent* e) {
   QWidget::mousePressEvent(e);
 }
 
+void PlotWidget::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton) emit released(e->position());
+  QWidget::mouseReleaseEvent(e);
+}
+
 void PlotWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), Qt::white);

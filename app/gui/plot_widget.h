@@ -19,11 +19,13 @@ class PlotWidget : public QWidget {
   QSize sizeHint() const override;
 
  signals:
-  void clicked(const QPointF& position);  // left button, widget coordinates
+  void clicked(const QPointF& position);   // left button pressed, widget coordinates
+  void released(const QPointF& position);  // left button released (a drag ends here)
 
  protected:
   void paintEvent(QPaintEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
 
  private:
   plot::FigurePtr figure_;

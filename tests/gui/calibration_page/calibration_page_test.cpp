@@ -328,6 +328,26 @@ class CalibrationPageTest : public QObject {
     const std::vector<double> clicked = cal::sessionPeakHints(doc.session());
     QVERIFY(std::find(clicked.begin(), clicked.end(), expected) != clicked.end());
     QVERIFY(expected > 1.0 && expected < 1000.0);
+    // A drag from the other pick (the one the click did not move) to an eighth of the
+    // width further right moves that pick there and leaves the clicked one where it was.
+    QVERIFY(analysed.wait(20000));
+    const auto& fig = dynamic_cast<const plot::LinePlot&>(*plotW->figure());
+    double lowPeak = 0.0;
+    for (const cal::ModeEstimate& m : ip->entries().at(0).summary->modes)
+      if (lowPeak == 0.0 || std::abs(std::log(m.quadraticFrequency / expected)) > std::abs(std::log(lowPeak / expected)))
+        lowPeak = m.quadraticFrequency;
+    int fromX = 0;  // the pixel column nearest the low peak
+    for (int x = 0; x < plotW->width(); ++x)
+      if (std::abs(std::log(fig.xAt(QRectF(plotW->rect()), x) / lowPeak)) <
+          std::abs(std::log(fig.xAt(QRectF(plotW->rect()), fromX) / lowPeak)))
+        fromX = x;
+    const QPoint to(fromX + plotW->width() / 8, at.y());
+    const double target = fig.xAt(QRectF(plotW->rect()), to.x());
+    QTest::mousePress(plotW, Qt::LeftButton, {}, QPoint(fromX, at.y()));
+    QTest::mouseRelease(plotW, Qt::LeftButton, {}, to);
+    const std::vector<double> dragged = cal::sessionPeakHints(doc.session());
+    QVERIFY(std::find(dragged.begin(), dragged.end(), target) != dragged.end());
+    QVERIFY(std::find(dragged.begin(), dragged.end(), expected) != dragged.end());  // the other pick stays
   }
 
   void modelCalibrationDryRunWritesNothingAndAppliesUndoably() {
