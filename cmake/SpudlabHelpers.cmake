@@ -48,6 +48,9 @@ function(spudlab_gui_test name)
     add_dependencies(${name} spudlab-cli)
   endif()
   add_test(NAME ${name} COMMAND ${name})
+  # Qt Test's own watchdog (5 min per test function by default) follows the test's
+  # timeout: the sanitizer build needs the time, a hang is still stopped.
+  math(EXPR _ms "${T_TIMEOUT} * 1000")
   set_tests_properties(${name} PROPERTIES LABELS "gui;${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${_ms}")
 endfunction()

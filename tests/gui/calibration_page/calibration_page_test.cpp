@@ -36,6 +36,7 @@
 #include "calibration/static/springs_csv.h"
 #include "core/util/error.h"
 #include "pixel_stats.h"
+#include "support/sanitizer_slowdown.h"
 #include "support/cli_run.h"
 
 using namespace spud;
@@ -234,7 +235,7 @@ class CalibrationPageTest : public QObject {
     doc.open(demoFolder());
     QVERIFY(page.springsPanel()->hasTable());
     QVERIFY(page.modelPanel()->runButton()->isEnabled());
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
   }
 
   void impactRecordsShowTheCliPeaksOnTheSpectrum() {
@@ -244,7 +245,7 @@ class CalibrationPageTest : public QObject {
     gui::ImpactPanel* ip = page.impactPanel();
     QSignalSpy analysed(ip, &gui::ImpactPanel::analysed);
     QVERIFY(ip->job()->running());  // in the background
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
     QCOMPARE(analysed.takeFirst().at(0).toBool(), true);
     const Session& s = doc.session();
     QCOMPARE(ip->recordList()->count(), static_cast<int>(s.impactTests.size()) + 1);
@@ -284,7 +285,7 @@ class CalibrationPageTest : public QObject {
     CalibrationPage page(&doc);
     gui::ImpactPanel* ip = page.impactPanel();
     QSignalSpy analysed(ip, &gui::ImpactPanel::analysed);
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
     const std::vector<cal::ModeEstimate> automatic = ip->entries().at(0).summary->modes;
     QCOMPARE(automatic.size(), size_t(2));
     // A click at 150 Hz moves the nearest peak (the ~255 Hz one, on a log axis) there.
@@ -293,7 +294,7 @@ class CalibrationPageTest : public QObject {
     QCOMPARE(hints.size(), size_t(2));
     QCOMPARE(hints[1], 150.0);
     QVERIFY(doc.isModified());
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
     const auto& moved = ip->entries().at(0).summary->modes;
     QCOMPARE(moved.size(), size_t(2));
     QVERIFY2(std::abs(moved[1].quadraticFrequency - 150.0) < 3.0, qPrintable(QString::number(moved[1].quadraticFrequency)));
@@ -313,7 +314,7 @@ class CalibrationPageTest : public QObject {
     // Undo: the automatic peaks again.
     doc.undoStack()->undo();
     QVERIFY(cal::sessionPeakHints(doc.session()).empty());
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
     QCOMPARE(ip->entries().at(0).summary->modes[1].frequency, automatic[1].frequency);
     QVERIFY(!doc.isModified());
     // A real click on the drawn spectrum picks the frequency under the pointer.
@@ -330,7 +331,7 @@ class CalibrationPageTest : public QObject {
     QVERIFY(expected > 1.0 && expected < 1000.0);
     // A drag from the other pick (the one the click did not move) to an eighth of the
     // width further right moves that pick there and leaves the clicked one where it was.
-    QVERIFY(analysed.wait(20000));
+    QVERIFY(analysed.wait(20000 * test::kSanitizerSlowdown));
     const auto& fig = dynamic_cast<const plot::LinePlot&>(*plotW->figure());
     double lowPeak = 0.0;
     for (const cal::ModeEstimate& m : ip->entries().at(0).summary->modes)
@@ -367,7 +368,7 @@ class CalibrationPageTest : public QObject {
     QVERIFY(mp->calibrate());
     QVERIFY(mp->job()->running());
     QVERIFY(!mp->calibrate());  // one at a time
-    QVERIFY(done.wait(60000));
+    QVERIFY(done.wait(60000 * test::kSanitizerSlowdown));
     QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(mp->statusText()));
     QCOMPARE(fileBytes(folder + "/session.json"), manifest);
     QVERIFY(!doc.isModified());

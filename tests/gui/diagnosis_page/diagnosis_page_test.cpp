@@ -23,6 +23,7 @@
 #include "app/plot/heat_map.h"
 #include "app/plot/render.h"
 #include "pixel_stats.h"
+#include "support/sanitizer_slowdown.h"
 #include "support/cli_run.h"
 
 using namespace spud;
@@ -57,7 +58,7 @@ class DiagnosisPageTest : public QObject {
     QVERIFY(!page.runButton()->isEnabled());
     QVERIFY(page.cancelButton()->isEnabled());
     QVERIFY(!page.start());  // one at a time
-    QVERIFY(finished.wait(120000));
+    QVERIFY(finished.wait(120000 * test::kSanitizerSlowdown));
     qInfo("diagnosis in the page: %.1f s", t.elapsed() / 1000.0);
     QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(page.statusText()));
     QVERIFY(progress.count() >= 3);
@@ -133,14 +134,14 @@ class DiagnosisPageTest : public QObject {
     QSignalSpy finished(&page, &DiagnosisPage::finished);
     QSignalSpy progress(page.job(), &gui::BackgroundJob::progress);
     QVERIFY(page.start());
-    QVERIFY(progress.wait(20000));  // reading the records
+    QVERIFY(progress.wait(20000 * test::kSanitizerSlowdown));  // reading the records
     QElapsedTimer t;
     t.start();
     page.cancel();
-    QVERIFY(finished.wait(5000));
+    QVERIFY(finished.wait(5000 * test::kSanitizerSlowdown));
     const qint64 ms = t.elapsed();
     qInfo("cancelled after %lld ms", static_cast<long long>(ms));
-    QVERIFY2(ms < 2000, qPrintable(QString::number(ms)));
+    QVERIFY2(ms < 2000 * test::kSanitizerSlowdown, qPrintable(QString::number(ms)));  // 2 s: the claim
     QCOMPARE(finished.takeFirst().at(0).toBool(), false);
     QVERIFY(!page.running());
     QVERIFY2(page.statusText().contains("Cancelled"), qPrintable(page.statusText()));
@@ -151,11 +152,11 @@ class DiagnosisPageTest : public QObject {
     auto* later = new DiagnosisPage(&doc);
     QSignalSpy laterProgress(later->job(), &gui::BackgroundJob::progress);
     QVERIFY(later->start());
-    QTRY_VERIFY_WITH_TIMEOUT(!laterProgress.isEmpty() && laterProgress.last().at(1).toString().startsWith("baseline"), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!laterProgress.isEmpty() && laterProgress.last().at(1).toString().startsWith("baseline"), 60000 * test::kSanitizerSlowdown);
     t.restart();
     delete later;
     qInfo("destroyed while running after %lld ms", static_cast<long long>(t.elapsed()));
-    QVERIFY(t.elapsed() < 2000);
+    QVERIFY(t.elapsed() < 2000 * test::kSanitizerSlowdown);
   }
 };
 
