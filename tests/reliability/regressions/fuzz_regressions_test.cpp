@@ -65,13 +65,6 @@ Replay replayTarget(const std::string& target, Body body) {
   return r;
 }
 
-// Every input of the target replays without escaping, and there is a seed corpus to replay.
-void expectClean(const std::string& target, Body body) {
-  const Replay r = replayTarget(target, body);
-  EXPECT_GT(r.seeds, 0) << "no seed corpus for " << target;
-  EXPECT_EQ(r.escaped, 0) << target << ": " << r.escaped << " of " << r.seeds + r.findings + 1 << " inputs escaped";
-}
-
 std::string input(const std::string& rel) { return (fs::path(SPUDLAB_FUZZ_REGRESSION_DIR) / rel).string(); }
 
 template <class F>
@@ -86,11 +79,26 @@ std::string messageOf(F f) {
 
 }  // namespace
 
-TEST(FuzzReplay, ScopeCsv) { expectClean("scope_csv", fuzz::runScopeCsv); }
-TEST(FuzzReplay, SessionJson) { expectClean("session_json", fuzz::runSessionJson); }
-TEST(FuzzReplay, StaticTables) { expectClean("static_tables", fuzz::runStaticTables); }
-TEST(FuzzReplay, Wav) { expectClean("wav", fuzz::runWav); }
-TEST(FuzzReplay, VlabCase) { expectClean("vlab_case", fuzz::runVlabCase); }
+// Every target: there is a seed corpus to replay, and no input (seeds, kept findings, the
+// empty input) escapes with anything but a SpudLab error.
+struct Target {
+  const char* name;
+  Body body;
+};
+
+class FuzzReplay : public ::testing::TestWithParam<Target> {};
+
+TEST_P(FuzzReplay, SeedsAndFindingsReplayWithoutEscapes) {
+  const Replay r = replayTarget(GetParam().name, GetParam().body);
+  EXPECT_GT(r.seeds, 0) << "no seed corpus for " << GetParam().name;
+  EXPECT_EQ(r.escaped, 0) << GetParam().name << ": " << r.escaped << " of " << r.seeds + r.findings + 1 << " inputs escaped";
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay,
+                         ::testing::Values(Target{"scope_csv", fuzz::runScopeCsv}, Target{"session_json", fuzz::runSessionJson},
+                                           Target{"static_tables", fuzz::runStaticTables}, Target{"wav", fuzz::runWav},
+                                           Target{"vlab_case", fuzz::runVlabCase}),
+                         [](const ::testing::TestParamInfo<Target>& i) { return std::string(i.param.name); });
 
 // fuzz_session_json: a number beyond the double range made nlohmann::json throw
 // out_of_range (not parse_error), which escaped readSession as a non-SpudLab exception.
