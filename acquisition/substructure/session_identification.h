@@ -37,6 +37,7 @@ class SessionIdentification {
 
   const Session& session() const { return session_; }
   const IdentificationSpec& spec() const { return *session_.identification; }
+  const SubstructureSensors& sensors() const { return plan_; }
   const ident::ReducedSubstructure& model() const { return *reduced_; }
   const std::vector<ident::Unknown>& unknowns() const { return unknowns_; }
   const ident::SubstructureParameters& start() const { return start_; }

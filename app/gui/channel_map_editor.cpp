@@ -215,12 +215,13 @@ bool ChannelMapEditor::editCell(int row, Column column, const QString& text) {
   if (row < 0 || row >= table_->rowCount()) return false;
   const std::vector<ChannelSpec> before = doc_->session().channels;
   table_->item(row, column)->setText(text);  // cellChanged -> onItemChanged
-  const std::vector<ChannelSpec>& after = doc_->session().channels;
-  return before.size() != after.size() ||
-         !std::equal(before.begin(), before.end(), after.begin(), [](const ChannelSpec& a, const ChannelSpec& b) {
-           return a.channel == b.channel && a.quantity == b.quantity && a.at.leg == b.at.leg && a.at.height == b.at.height &&
-                  a.sensitivity == b.sensitivity && a.unit == b.unit && a.sign == b.sign && a.delay == b.delay;
-         });
+  // Applied when the map changed: compared as the session file would hold it.
+  auto asJson = [](const std::vector<ChannelSpec>& c) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const ChannelSpec& x : c) j.push_back(channelToJson(x));
+    return j;
+  };
+  return asJson(before) != asJson(doc_->session().channels);
 }
 
 bool ChannelMapEditor::addChannel() {

@@ -391,12 +391,11 @@ void IdentificationPage::pollProgress() {
   generationsReceived_ = u.generationsTotal;
   if (u.newRecord) history_ = u.header, history_.samples.clear();
   pendingRedraw_ |= !u.generations.empty() || u.newRecord;
-  const bool redraw = pendingRedraw_;
   for (plot::GenerationSample& g : u.generations) history_.samples.push_back(std::move(g));
   // The history plots are redrawn at most 4 times a second (about 4 ms for their four
   // panels), the overlay twice (as the worker posts it); the progress bar, the time left
   // and the window itself keep 10 Hz.
-  if (redraw && !history_.samples.empty() && (!sinceDraw_.isValid() || sinceDraw_.elapsed() >= 250 || !running())) {
+  if (pendingRedraw_ && !history_.samples.empty() && (!sinceDraw_.isValid() || sinceDraw_.elapsed() >= 250 || !running())) {
     sinceDraw_.restart();
     pendingRedraw_ = false;
     fitness_->setFigure(plot::fitnessHistoryFigure(history_));

@@ -98,6 +98,16 @@ IdentificationSpec parseIdentification(const json& id, const RigSpec& rig, const
   return spec;
 }
 
+// The objects of the manifest's array `array`, by their string field `key` (the entries an
+// edited list is merged into, so that each keeps its unknown fields).
+std::map<std::string, json> entriesByKey(const json& manifest, const char* array, const char* key) {
+  std::map<std::string, json> out;
+  if (manifest.contains(array) && manifest[array].is_array())
+    for (const json& e : manifest[array])
+      if (e.is_object() && e.contains(key) && e[key].is_string()) out[e[key].get<std::string>()] = e;
+  return out;
+}
+
 }  // namespace
 
 json identificationToJson(const IdentificationSpec& id) {
@@ -236,10 +246,7 @@ json sessionToJson(const Session& s) {
   j["rig"] = rig;
   // Channels edited here replace the file's; each keeps the unknown fields of the file's
   // entry with its name (another tool's calibration date, a comment).
-  std::map<std::string, json> old;
-  if (j.contains("channels") && j["channels"].is_array())
-    for (const json& c : j["channels"])
-      if (c.is_object() && c.contains("channel") && c["channel"].is_string()) old[c["channel"].get<std::string>()] = c;
+  const std::map<std::string, json> old = entriesByKey(j, "channels", "channel");
   json channels = json::array();
   for (const ChannelSpec& ch : s.channels) {
     const auto it = old.find(ch.channel);
@@ -251,10 +258,7 @@ json sessionToJson(const Session& s) {
   }
   j["channels"] = std::move(channels);
   // Shaker records: each keeps the unknown fields of the file's entry for the same record.
-  std::map<std::string, json> oldDyn;
-  if (j.contains("dynamic_tests") && j["dynamic_tests"].is_array())
-    for (const json& t : j["dynamic_tests"])
-      if (t.is_object() && t.contains("record") && t["record"].is_string()) oldDyn[t["record"].get<std::string>()] = t;
+  const std::map<std::string, json> oldDyn = entriesByKey(j, "dynamic_tests", "record");
   json dynamic = json::array();
   for (const DynamicTestSpec& t : s.dynamicTests) {
     const auto it = oldDyn.find(t.record);

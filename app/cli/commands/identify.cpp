@@ -52,7 +52,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   ident::IdentifyOptions opt = setup.options(domain == "time" ? ident::Domain::Time : ident::Domain::Frequency);
   if (const auto iv = args.option("instrument")) {
     if (*iv != "force") throw UsageError{"--instrument: only 'force' (the hull force channel) is available"};
-    if (acq::planSubstructureSensors(s).force < 0) throw InputError("session.json channels", "--instrument force needs a force channel");
+    if (setup.sensors().force < 0) throw InputError("session.json channels", "--instrument force needs a force channel");
     if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
     opt.objective.instrumentalVariable = true;
   }
