@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <vector>
 
 #include "acquisition/excitation/signal_stats.h"
+#include "core/util/atomic_file.h"
 #include "core/util/error.h"
 
 namespace spud::acq {
@@ -18,14 +18,6 @@ namespace {
 
 std::string sysError(const std::string& what, const std::filesystem::path& p) {
   return what + " " + p.string() + ": " + std::strerror(errno);
-}
-
-void fsyncPath(const std::filesystem::path& p, int flags) {
-  const int fd = ::open(p.c_str(), flags | O_CLOEXEC);
-  if (fd < 0) throw Error(sysError("cannot open", p));
-  const int rc = ::fsync(fd);
-  ::close(fd);
-  if (rc != 0 && (flags & O_DIRECTORY) == 0) throw Error(sysError("cannot flush", p));
 }
 
 // Removes the temporary file on every exit path that did not hand it over.
@@ -112,9 +104,7 @@ void writeWav(const std::filesystem::path& path, const Eigen::Ref<const Eigen::V
     throw Error("refusing to write " + path.string() + ": its peak " + std::to_string(peak) +
                 " FS is above the -1 dBFS ceiling (" + std::to_string(kPeakCeilingFs) + " FS)");
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
-  static std::atomic<unsigned> counter{0};
-  TempFile tmp{dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                      std::to_string(counter++))};
+  TempFile tmp{temporaryPathFor(path)};
 
   SF_INFO info{};
   info.samplerate = rateHz;
@@ -130,7 +120,7 @@ void writeWav(const std::filesystem::path& path, const Eigen::Ref<const Eigen::V
     throw;
   }
   if (sf_close(sf) != 0) throw Error("cannot finish " + tmp.path.string() + ": " + sf_strerror(nullptr));
-  fsyncPath(tmp.path, O_RDONLY);
+  syncFile(tmp.path);
 
   if (overwrite) {
     if (::rename(tmp.path.c_str(), path.c_str()) != 0) throw Error(sysError("cannot replace", path));
@@ -143,7 +133,7 @@ void writeWav(const std::filesystem::path& path, const Eigen::Ref<const Eigen::V
     if (::rename(tmp.path.c_str(), path.c_str()) != 0) throw Error(sysError("cannot create", path));
     tmp.keep = true;
   }
-  fsyncPath(dir, O_RDONLY | O_DIRECTORY);
+  syncFolder(dir);
 }
 
 WavData readWav(const std::filesystem::path& path) {

@@ -57,15 +57,35 @@ void removeStaleTemporaries(const std::filesystem::path& dir, const std::string&
 
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   removeStaleTemporaries(dir, path.filename().string());
-  // A unique temporary name in the same folder, so rename() stays on one file system.
   std::random_device rd;
   std::string tmpName = ".";  // appended piecewise: GCC 12 warns falsely on "." + ... (-Wrestrict)
   tmpName += path.filename().string();
   tmpName += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
-  const std::filesystem::path tmp = dir / tmpName;
+  return dir / tmpName;
+}
+
+void syncFile(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(sysError("cannot open", file));
+  const int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0) throw Error(sysError("cannot flush", file));
+}
+
+void syncFolder(const std::filesystem::path& folder) {
+  const int fd = ::open((folder.empty() ? std::filesystem::path(".") : folder).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  // In the same folder, so rename() stays on one file system.
+  const std::filesystem::path tmp = temporaryPathFor(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(sysError("cannot create", tmp));
   try {
@@ -86,11 +106,7 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
     throw Error(msg);
   }
   // Make the rename itself durable.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  syncFolder(path.parent_path());
 }
 
 std::string readFile(const std::filesystem::path& path) {

@@ -11,6 +11,16 @@ namespace spud {
 // naming the path on any failure (the temporary file is removed).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+// The pieces, for writers that produce the file through another library (libsndfile):
+// a unique temporary path for `path` in its folder (".<name>.tmp-<pid>-<n>"), after
+// removing the temporaries of `path` that killed writers left (their process is gone;
+// a live concurrent writer's stay), so crashes do not pile up hidden files.
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+// fsync of a written file (throws spud::Error naming it) and of a folder after a rename
+// into it (best effort: some file systems refuse to fsync a folder).
+void syncFile(const std::filesystem::path& file);
+void syncFolder(const std::filesystem::path& folder);
+
 // Reads a whole file; throws spud::InputError naming the path when it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

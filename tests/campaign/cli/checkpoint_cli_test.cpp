@@ -1,6 +1,6 @@
-// Per-record checkpoints of `identify --checkpoint FILE` (issue 10): a killed
-// identification keeps its finished records and the same command resumes after them with
-// the same results; a checkpoint of other settings or a broken one is refused, untouched.
+// Per-record checkpoints of `identify --checkpoint FILE` (issue 10): an identification of
+// the ten records killed after k of them keeps its finished records and the same command
+// resumes after them with the same results; a checkpoint of other settings or a broken one is refused, untouched.
 // And identify's check of the records' quantisation floor near the substructure mode.
 #include <gtest/gtest.h>
 #include <fcntl.h>
@@ -37,17 +37,20 @@ size_t recordsIn(const fs::path& f) {
   }
 }
 
+const char* const kTenRecords = "F1,F2,F3,F4,F5,F6,F7,F8,F9,F10";
+
 TEST(IdentifyCheckpoint, AKilledRunResumesAfterItsFinishedRecordsWithTheSameResults) {
   const fs::path dir = test::processTempDir("checkpoint");
   const fs::path ckpt = dir / "kill.json", ref = dir / "reference.json";
   fs::remove(ckpt);
   fs::remove(ref);
-  // Reference: the three records in one go.
-  const auto full = test::runCli("identify " + kDemo + " --records F1,F2,F3" + kBudget + " --checkpoint " + ref.string() + " --json");
+  // Reference: the ten records in one go.
+  const auto full =
+      test::runCli("identify " + kDemo + " --records " + kTenRecords + kBudget + " --checkpoint " + ref.string() + " --json");
   ASSERT_EQ(full.rc, 0) << full.out;
-  EXPECT_EQ(recordsIn(ref), 3u);
+  EXPECT_EQ(recordsIn(ref), 10u);
 
-  // Kill -9 once the first record is in the checkpoint.
+  // Kill -9 once k = 3 or more records are in the checkpoint.
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -56,29 +59,31 @@ TEST(IdentifyCheckpoint, AKilledRunResumesAfterItsFinishedRecordsWithTheSameResu
     ::dup2(null, 1);
     ::dup2(null, 2);
     const std::string cli = SPUDLAB_CLI, ck = ckpt.string();
-    ::execl(cli.c_str(), cli.c_str(), "identify", kDemo.c_str(), "--records", "F1,F2,F3", "--domain", "frequency", "--generations", "3",
+    ::execl(cli.c_str(), cli.c_str(), "identify", kDemo.c_str(), "--records", kTenRecords, "--domain", "frequency", "--generations", "3",
             "--runs", "1", "--seed", "4", "--checkpoint", ck.c_str(), "--json", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  while (recordsIn(ckpt) < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+  while (recordsIn(ckpt) < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);
   const size_t kept = recordsIn(ckpt);
-  ASSERT_GE(kept, 1u);
-  ASSERT_LT(kept, 3u) << "the run finished before it was killed: the test did not test a kill";
+  ASSERT_GE(kept, 3u);
+  ASSERT_LT(kept, 10u) << "the run finished before it was killed: the test did not test a kill";
+  std::cout << "killed after " << kept << " of 10 records\n";
 
-  const auto again = test::runCli("identify " + kDemo + " --records F1,F2,F3" + kBudget + " --checkpoint " + ckpt.string() + " --json");
+  const auto again =
+      test::runCli("identify " + kDemo + " --records " + kTenRecords + kBudget + " --checkpoint " + ckpt.string() + " --json");
   ASSERT_EQ(again.rc, 0) << again.out;
   const json a = json::parse(again.out), b = json::parse(full.out);
   EXPECT_EQ(a["checkpoint"]["resumed"].size(), kept);
-  ASSERT_EQ(a["records"].size(), 3u);
-  for (size_t i = 0; i < 3; ++i) {
+  ASSERT_EQ(a["records"].size(), 10u);
+  for (size_t i = 0; i < 10; ++i) {
     EXPECT_EQ(a["records"][i]["label"], b["records"][i]["label"]);
     // Each record's search is seeded alone: resumed or not, the same numbers.
-    EXPECT_DOUBLE_EQ(a["records"][i]["parameters"]["support_kr"].get<double>(), b["records"][i]["parameters"]["support_kr"].get<double>());
+    EXPECT_EQ(a["records"][i]["parameters"], b["records"][i]["parameters"]) << a["records"][i]["label"];
   }
   EXPECT_DOUBLE_EQ(a["summary"]["support_kr"]["mean"].get<double>(), b["summary"]["support_kr"]["mean"].get<double>());
 }
