@@ -73,7 +73,10 @@ class DataReader {
     explicitTime_ = L.timeMode == TimeMode::Column || L.timeMode == TimeMode::IndexColumn;
   }
 
+  std::size_t columns() const { return rec_.channels.size() + (explicitTime_ ? 1 : 0); }
+
   void reserve(std::size_t rows) {
+    rows = std::min(rows, o_.maxSamples / columns() + 1);
     for (auto& c : rec_.channels) c.values.reserve(rows);
     if (explicitTime_) rec_.time.reserve(rows);
   }
@@ -100,6 +103,11 @@ class DataReader {
         throw InputError(rec_.source + " line " + std::to_string(lineNo) + " column " + std::to_string(i + 1),
                          "row has a value beyond the " + std::to_string(needFields_) + " columns the header describes" +
                              (L_.delim == ',' && !L_.decimalComma ? " (a decimal comma in a comma-separated file?)" : ""));
+    if ((count_ + 1) * columns() > o_.maxSamples)
+      throw InputError(rec_.source + " line " + std::to_string(lineNo),
+                       "the record is larger than the " + std::to_string(o_.maxSamples) + " values SpudLab imports at once (" +
+                           std::to_string(count_) + " rows of " + std::to_string(columns()) +
+                           " columns read so far); export a shorter record or fewer channels");
     if (lineMap_.empty() || lineMap_.back().second + (count_ - lineMap_.back().first) != lineNo)
       lineMap_.emplace_back(count_, lineNo);
     if (explicitTime_) {

@@ -72,6 +72,10 @@ struct ScopeRecord {
   }
 };
 
+// 2^28 values, 2 GiB of doubles: an 8-channel record of 29 million rows (a scope holds at
+// most a few million points per channel).
+inline constexpr std::size_t kMaxScopeSamples = std::size_t{1} << 28;
+
 struct ImportOptions {
   ScopeFormat format = ScopeFormat::Auto;
   // Sample interval (s) for files that carry no time axis (R&S without time column);
@@ -86,6 +90,9 @@ struct ImportOptions {
   // Actual probe attenuation per channel ("CH1" -> 10) when the scope was set wrong:
   // values are multiplied by actual / header setting (header setting 1 when absent).
   std::map<std::string, double> actualProbeAttenuation;
+  // The most values (rows x (channels + time column)) one import holds; a larger file is
+  // refused with its line instead of exhausting memory.
+  std::size_t maxSamples = kMaxScopeSamples;
 };
 
 }  // namespace spud::acq

@@ -187,6 +187,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
       };
       const ident::RecordIdentification r = ident::identifyRecord(setup.model(), rec, setup.start(), unknowns, opt, onGeneration);
       if (r.cancelled || cancelled()) return;
+      for (const std::string& w : r.warnings) progress.addWarning(QString::fromStdString(w));
       progress.setOverlay(overlay.make(r.parameters));
       progress.addResult({domainName, r, setup.start().supportKr, std::chrono::duration<double>(Clock::now() - started).count(), posting});
       before += perRecord;

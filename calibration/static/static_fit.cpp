@@ -153,6 +153,9 @@ StaticFitSummary fitStatic(const Eigen::Ref<const Eigen::VectorXd>& xIn, const E
   ceres::Solver::Summary ss;
   ceres::Solve(so, &problem, &ss);
   if (!ss.IsSolutionUsable()) throw NumericalError(where + ": the fit failed: " + ss.message);
+  // A straight line (or cubic) that is still moving after 200 iterations is not a result.
+  if (ss.termination_type == ceres::NO_CONVERGENCE)
+    throw NumericalError(where + ": the fit did not converge in " + std::to_string(so.max_num_iterations) + " iterations (" + ss.message + ")");
 
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;

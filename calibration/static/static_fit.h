@@ -56,7 +56,8 @@ struct StaticFitSummary {
 
 // Fits y against x. Throws spud::InputError(where, ...) when x and y differ in length,
 // hold non-finite values or too few points for the parameters to have a standard error
-// (n <= p); spud::NumericalError when Ceres or the covariance fails (e.g. all x equal).
+// (n <= p); spud::NumericalError when Ceres fails or does not converge, or the covariance
+// fails (e.g. all x equal).
 StaticFitSummary fitStatic(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
                            const StaticFitOptions& options, const std::string& where);
 

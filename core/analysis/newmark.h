@@ -20,8 +20,11 @@ struct NewmarkState {
 };
 
 // Integrates M a + C v + K u = P(t) for P given at every step (n_dof x steps, column k
-// at t = k dt). Starts from rest unless `initial` is given. Throws NumericalError if the
-// response becomes non-finite (a diverging run is never returned).
+// at t = k dt). Starts from rest unless `initial` is given. A scheme that would diverge
+// is refused before it runs (gamma < 1/2: spud::Error; a conditionally stable gamma, beta
+// with dt above its limit at the model's highest frequency: NumericalError naming both),
+// and a response that becomes non-finite throws NumericalError: a diverging run is never
+// returned.
 TimeResponse newmark(const StructuralMatrices& s, const Eigen::MatrixXd& P, const NewmarkOptions& opt,
                      const NewmarkState* initial = nullptr);
 

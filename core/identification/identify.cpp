@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/util/error.h"
@@ -44,6 +45,21 @@ struct ResidualFunctor {
     }
   }
 };
+
+// "support_kr = 550 N m/rad, alpha = 0.5 1/s, beta = 2e-06 s": the values a message names.
+std::string describe(const SubstructureParameters& p, const std::vector<Unknown>& unk) {
+  std::string out;
+  for (const Unknown& u : unk) {
+    if (!out.empty()) out += ", ";
+    char v[32];
+    std::snprintf(v, sizeof v, "%.6g", parameterValue(p, u.name));
+    out += u.name;
+    out += " = ";
+    out += v;
+    out += u.name == "support_kr" ? " N m/rad" : u.name == "alpha" ? " 1/s" : " s";
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -89,6 +105,19 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   out.cancelled = ga.cancelled;
   Eigen::VectorXd u = ga.best;
   out.fitness = ga.bestFitness;
+  // The search scores a parameter set the model cannot evaluate as unfit (fitness 0) and
+  // goes on; if nothing could be evaluated, the "best" is meaningless. Say why instead.
+  if (!ga.cancelled && !(ga.bestFitness > 0.0)) {
+    const SubstructureParameters p = fromGenes(u.data(), start, unk);
+    std::string reason = "its fitness is " + std::to_string(ga.bestFitness);
+    try {
+      fitness(u);
+    } catch (const NumericalError& e) {
+      reason = e.what();
+    }
+    throw NumericalError(rec.label + ": no parameter set inside the search limits could be evaluated after " +
+                         std::to_string(ga.evaluations) + " tries; at the last best, " + describe(p, unk) + ": " + reason);
+  }
 
   // Local refinement and standard errors.
   if (opt.polish && !ga.cancelled) {
@@ -105,13 +134,22 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = 50;
+    so.max_num_iterations = opt.polishIterations;
     so.logging_type = ceres::SILENT;
     ceres::Solver::Summary sum;
     ceres::Solve(so, &problem, &sum);
-    out.polished = sum.IsSolutionUsable();
+    out.polished = sum.IsSolutionUsable() && sum.termination_type == ceres::CONVERGENCE;
     out.polishMessage = sum.message;
-    const double f1 = fitness(u);
+    double f1 = 0.0;
+    try {
+      f1 = fitness(u);
+    } catch (const NumericalError&) {
+      f1 = 0.0;
+    }
+    if (!out.polished)
+      out.warnings.push_back(rec.label + ": the local refinement did not converge (" + sum.message + ", " +
+                             std::to_string(sum.iterations.size()) + " iterations); the global search's best is kept, " +
+                             describe(fromGenes(ga.best.data(), start, unk), unk));
     if (!out.polished || !(f1 >= out.fitness)) {
       u = ga.best;  // keep the GA's best if the polish did not improve the fitness
     } else {
@@ -124,6 +162,8 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   // are band-limited, hence correlated; s^2 uses the effective number of independent
   // residuals (time domain: samples x band / Nyquist) rather than their count.
   const Eigen::VectorXd r0 = residualsOf(tObj.get(), fObj.get(), out.parameters);
+  if (!r0.allFinite())
+    throw NumericalError(rec.label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
   Eigen::MatrixXd J(r0.size(), d);
   for (Eigen::Index i = 0; i < d; ++i) {
     const double h = 1e-4;
@@ -142,13 +182,23 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(d, d, std::numeric_limits<double>::infinity());
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
-  if (lu.isInvertible()) cov = s2 * lu.inverse();
+  if (J.allFinite() && lu.isInvertible()) cov = s2 * lu.inverse();
+  else
+    out.warnings.push_back(rec.label + ": no standard errors: the residuals' sensitivity to the unknowns is singular at " +
+                           describe(out.parameters, unk) + " (rank " + std::to_string(J.allFinite() ? lu.rank() : 0) + " of " +
+                           std::to_string(d) + ")");
   for (Eigen::Index i = 0; i < d; ++i) {
     const Unknown& k = unk[static_cast<size_t>(i)];
     const double span = k.max - k.min, se = std::sqrt(std::max(0.0, cov(i, i))) * span;
     out.stdErrors[k.name] = se;
-    if (u[i] < 0.005 || u[i] > 0.995) out.atBound.push_back(k.name);
     const double value = parameterValue(out.parameters, k.name);
+    if (u[i] < 0.005 || u[i] > 0.995) {
+      out.atBound.push_back(k.name);
+      char b[160];
+      std::snprintf(b, sizeof b, ": %s = %.6g ended at its %s search bound (%.6g to %.6g); the optimum may lie outside", k.name.c_str(),
+                    value, u[i] < 0.5 ? "lower" : "upper", k.min, k.max);
+      out.warnings.push_back(rec.label + b);
+    }
     bool weak = !std::isfinite(se) || se > 0.5 * std::abs(value);
     for (Eigen::Index j = 0; j < d; ++j) {
       const double c = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));

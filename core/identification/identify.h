@@ -24,6 +24,7 @@ struct IdentifyOptions {
   GaOptions ga;
   ObjectiveOptions objective;
   bool polish = true;
+  int polishIterations = 50;  // Levenberg-Marquardt iterations of the polish
 };
 
 struct RecordIdentification {
@@ -38,11 +39,18 @@ struct RecordIdentification {
   bool polished = false;
   std::string polishMessage;
   bool cancelled = false;
+  // What the technician must know about this result, each naming the parameter values
+  // involved: a bound hit, a local refinement that did not converge, standard errors
+  // that cannot be computed (singular sensitivity).
+  std::vector<std::string> warnings;
 };
 
 // Validates the unknowns (known names, min < max) before any computation.
 void validateUnknowns(const std::vector<Unknown>& unknowns);
 
+// Throws spud::NumericalError (naming the record, the parameter values and the model's
+// own reason) when no parameter set inside the search limits could be evaluated, or when
+// the residuals at the result are not finite.
 RecordIdentification identifyRecord(const ReducedSubstructure& model, const SubstructureRecord& rec,
                                     const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
                                     const IdentifyOptions& opt, const ProgressFn& progress = {});

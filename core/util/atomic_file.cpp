@@ -10,7 +10,6 @@
 #include <cstring>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "core/util/error.h"
@@ -109,13 +108,27 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   syncFolder(path.parent_path());
 }
 
-std::string readFile(const std::filesystem::path& path) {
+std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const auto tooLarge = [&](std::uintmax_t bytes) {
+    return InputError(path.string(), "the file is " + std::to_string(bytes) + " bytes, more than the " + std::to_string(maxBytes) +
+                                         " bytes a text file SpudLab reads may hold; this is not a session, table or case file");
+  };
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > maxBytes) throw tooLarge(size);
+  // Read in blocks with the limit checked as it grows: the size above may be unknown (a
+  // pipe) or the file may grow while it is read.
+  std::string text;
+  char block[1 << 16];
+  while (in) {
+    in.read(block, sizeof block);
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > maxBytes) throw tooLarge(text.size());
+  }
   if (in.bad()) throw InputError(path.string(), "read error");
-  return ss.str();
+  return text;
 }
 
 }  // namespace spud

@@ -1,6 +1,7 @@
 #pragma once
 // Durable, atomic file writes: a kill or power cut at any moment leaves either the old
 // or the new file on disk, never a half-written one.
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 
@@ -21,7 +22,13 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 void syncFile(const std::filesystem::path& file);
 void syncFolder(const std::filesystem::path& folder);
 
-// Reads a whole file; throws spud::InputError naming the path when it cannot be read.
-std::string readFile(const std::filesystem::path& path);
+// The largest text file readFile accepts: session manifests, static tables, case files,
+// checkpoints and sidecars are kilobytes; a bigger file is not one of them, and reading a
+// multi-gigabyte file whole would exhaust memory.
+inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;
+
+// Reads a whole file; throws spud::InputError naming the path when it cannot be read or
+// is larger than `maxBytes`.
+std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes = kMaxTextFileBytes);
 
 }  // namespace spud

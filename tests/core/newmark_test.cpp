@@ -1,13 +1,16 @@
 // Issue 2, check 6: Newmark average acceleration is second-order accurate (halving dt
-// divides the error by ~4) and conserves the energy of undamped free vibration.
+// divides the error by ~4) and conserves the energy of undamped free vibration; a scheme
+// that would diverge is refused (issue 10).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <iostream>
 
 #include "core/analysis/modal.h"
 #include "core/analysis/newmark.h"
 #include "core/model/builtin_rigs.h"
+#include "core/util/error.h"
 #include "core/util/rng.h"
 #include "support/expect_close.h"
 
@@ -87,4 +90,47 @@ TEST(Newmark, DampedResponseDecaysAtTheModalRate) {
   const double T = dt * (steps - 1);
   // Energy decays like exp(-2 zeta omega t); compare over many cycles.
   EXPECT_TRUE(test::relClose(std::log(e[0] / e[steps - 1]) / T, 2 * zeta * w, 0.01));
+}
+
+namespace {
+
+// Spectral radius of the undamped SDOF Newmark recurrence (u, dt v) -> (u', dt v') at
+// Omega = omega dt, written out from the scheme's three equations (an independent check
+// of the stability limit that newmark() enforces).
+double amplificationRadius(double omegaDt, double gamma, double beta) {
+  const double W2 = omegaDt * omegaDt, D = 1.0 + beta * W2;
+  Eigen::Matrix2d A;
+  // u' = ((1 - (1/2 - beta) W2) u + w) / D;  w' = w - W2 ((1 - gamma) u + gamma u')
+  A(0, 0) = (1.0 - (0.5 - beta) * W2) / D;
+  A(0, 1) = 1.0 / D;
+  A(1, 0) = -W2 * (1.0 - gamma) - W2 * gamma * A(0, 0);
+  A(1, 1) = 1.0 - W2 * gamma * A(0, 1);
+  return A.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+// Issue 10: a scheme that would diverge is refused before it runs, with the step, the limit
+// and the frequency that sets it; just inside the limit it runs and stays bounded.
+TEST(Newmark, AConditionallyStableSchemeAboveItsStepLimitIsRefused) {
+  const Undamped u = undampedLabRig();
+  const double gamma = 0.5, beta = 1.0 / 6.0;  // linear acceleration: omega dt <= sqrt(12)
+  const double omegaMax = u.modes.omega.maxCoeff(), dtCritical = std::sqrt(12.0) / omegaMax;
+  // The limit itself, from the recurrence: just above it a mode grows, just below it none does.
+  EXPECT_GT(amplificationRadius(1.02 * std::sqrt(12.0), gamma, beta), 1.0 + 1e-3);
+  EXPECT_LE(amplificationRadius(0.98 * std::sqrt(12.0), gamma, beta), 1.0 + 1e-12);
+  const Eigen::Index n = u.model.dofCount();
+  NewmarkState init{u.modes.phi.rowwise().sum(), Eigen::VectorXd::Zero(n)};  // every mode excited
+  try {
+    newmark(u.s, Eigen::MatrixXd::Zero(n, 2000), {1.02 * dtCritical, gamma, beta}, &init);
+    FAIL() << "a step above the stability limit must be refused";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("would diverge"), std::string::npos) << m;
+    EXPECT_NE(m.find("highest natural frequency"), std::string::npos) << m;
+  }
+  const TimeResponse r = newmark(u.s, Eigen::MatrixXd::Zero(n, 2000), {0.98 * dtCritical, gamma, beta}, &init);
+  const Eigen::VectorXd e = mechanicalEnergy(u.s, r);
+  EXPECT_LT(e.maxCoeff(), 1.01 * e[0]) << "bounded just inside the limit";
+  EXPECT_THROW(newmark(u.s, Eigen::MatrixXd::Zero(n, 10), {1e-4, 0.4, 0.25}, &init), Error);  // gamma < 1/2
 }

@@ -107,6 +107,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       records.push_back(it->second);
       krs.push_back(it->second["parameters"]["support_kr"].get<double>());
       resumed.push_back(it->first);
+      for (const json& w : it->second.value("warnings", json::array())) warnings.push_back(w);
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
       continue;
     }
@@ -136,11 +137,16 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       return true;
     };
     const ident::RecordIdentification r = ident::identifyRecord(setup.model(), rec, start, unknowns, opt, pf);
+    for (const std::string& w : r.warnings) {
+      warnings.push_back(w);
+      err << "warning: " << w << "\n";
+    }
     krs.push_back(r.parameters.supportKr);
     records.push_back({{"label", r.label}, {"record", s.dynamicTests[i].record}, {"parameters", paramsJson(r.parameters)},
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
                        {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
-                       {"polished", r.polished}, {"quantisation_snr_db", resolution}});
+                       {"polished", r.polished}, {"polish_message", r.polishMessage}, {"warnings", r.warnings},
+                       {"quantisation_snr_db", resolution}});
     saveCheckpoint();
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);

@@ -30,10 +30,14 @@ void expectSame(const acq::ScopeRecord& a, const acq::ScopeRecord& b, double rel
   ASSERT_EQ(a.channels.size(), b.channels.size());
   ASSERT_EQ(a.samples(), b.samples());
   EXPECT_NEAR(b.sampleInterval, a.sampleInterval, 1e-12 * a.sampleInterval);
-  if (timeBase) EXPECT_NEAR(b.startTime, a.startTime, 1e-12);
+  if (timeBase) {
+    EXPECT_NEAR(b.startTime, a.startTime, 1e-12);
+  }
   for (std::size_t k = 0; k < a.channels.size(); ++k) {
     // LeCroy names its single trace "Ampl" whatever the input channel was.
-    if (b.format != ScopeFormat::LeCroy) EXPECT_EQ(b.channels[k].name, a.channels[k].name);
+    if (b.format != ScopeFormat::LeCroy) {
+      EXPECT_EQ(b.channels[k].name, a.channels[k].name);
+    }
     for (std::size_t i = 0; i < a.samples(); ++i) {
       const double x = a.channels[k].values[i], y = b.channels[k].values[i];
       if (relTol == 0) ASSERT_EQ(x, y) << k << " " << i;

@@ -300,3 +300,37 @@ TEST(BadInputGenerated, ScopeLineLongerThan64MiBIsRefused) {
             "no-line-ends.csv line 2: line longer than 64 MiB; this is not a text export");
   std::filesystem::remove_all(dir);
 }
+
+// Memory limits (issue 10). A session.json, table or case file larger than the 64 MiB a
+// text file may hold is refused before it is read: a sparse 65 MiB file, so the test
+// writes nothing to disk. The same limit applies to every reader through readFile.
+TEST(BadInputGenerated, ATextFileAboveTheSizeLimitIsRefusedBeforeItIsRead) {
+  const auto dir = test::processTempDir("bad-input-huge-manifest") / "session";
+  std::filesystem::create_directories(dir);
+  const auto manifest = dir / "session.json";
+  { std::ofstream(manifest) << "{"; }
+  std::filesystem::resize_file(manifest, (std::uintmax_t{65} << 20));
+  EXPECT_EQ(messageOf(Reader::Session, dir.string()),
+            manifest.string() + ": the file is 68157440 bytes, more than the 67108864 bytes a text file SpudLab reads may hold; "
+                                "this is not a session, table or case file");
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+// A scope record larger than the import's value limit is refused at the row that crosses
+// it, naming the line, instead of exhausting memory (the default limit is 2^28 values, a
+// file of gigabytes: the test lowers it).
+TEST(BadInputGenerated, AScopeRecordAboveTheValueLimitIsRefusedAtItsLine) {
+  std::string csv = "time,CH1,CH2\n";
+  for (int i = 0; i < 100; ++i) csv += std::to_string(i * 1e-3) + ",0.1,0.2\n";
+  acq::ImportOptions o;
+  o.maxSamples = 150;  // 50 rows of time + 2 channels
+  try {
+    acq::importScopeCsvText(csv, "big.csv", o);
+    FAIL() << "a record above the limit must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "big.csv line 52: the record is larger than the 150 values SpudLab imports at once "
+                                     "(50 rows of 3 columns read so far); export a shorter record or fewer channels");
+  }
+  o.maxSamples = 300;
+  EXPECT_EQ(acq::importScopeCsvText(csv, "big.csv", o).samples(), 100u);
+}
