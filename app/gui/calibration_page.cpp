@@ -33,10 +33,14 @@ CalibrationPage::CalibrationPage(SessionDocument* doc, QWidget* parent) : QWidge
   // Peaks picked on the spectrum are session edits (undoable); every consumer re-reads them.
   connect(impact_, &ImpactPanel::peakHintsChosen, doc_,
           [this](const std::vector<double>& h, const QString& what) { doc_->setImpactPeakHints(h, what); });
-  connect(doc_, &SessionDocument::impactPeaksChanged, this, [this] {
+  // Picked peaks or hammer records changed: the impact analysis and the model
+  // calibration that uses its frequencies see other measurements.
+  const auto impactMeasurementsChanged = [this] {
     impact_->showSession(doc_->session());
-    model_->sessionReplaced();  // its measurements changed
-  });
+    model_->sessionReplaced();
+  };
+  connect(doc_, &SessionDocument::impactPeaksChanged, this, impactMeasurementsChanged);
+  connect(doc_, &SessionDocument::impactTestsChanged, this, impactMeasurementsChanged);
   reload();
 }
 

@@ -14,15 +14,19 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "acquisition/scope/scope_import.h"
 #include "app/gui/background_job.h"
+#include "app/gui/impact_tests_editor.h"
+#include "app/gui/palette.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "app/gui/shaker_records_editor.h"
+#include "app/gui/status_text.h"
 #include "app/plot/scope_figure.h"
 
 namespace spud::gui {
@@ -74,10 +78,13 @@ ImportPage::ImportPage(SessionDocument* doc, QWidget* parent) : QWidget(parent),
   split->setStretchFactor(1, 3);
   layout->addWidget(split, 1);
   records_ = new ShakerRecordsEditor(doc_);
-  auto* rBox = new QGroupBox(tr("Shaker records of the session (scope record and the drive WAV that made it)"));
-  (new QVBoxLayout(rBox))->addWidget(records_);
-  rBox->setMaximumHeight(220);
-  layout->addWidget(rBox);
+  hammer_ = new ImpactTestsEditor(doc_);
+  auto* sessionRecords = new QTabWidget;
+  sessionRecords->setObjectName("sessionRecords");
+  sessionRecords->addTab(records_, tr("Shaker records (scope record and the drive WAV that made it)"));
+  sessionRecords->addTab(hammer_, tr("Hammer records (impact tests and their response channels)"));
+  sessionRecords->setMaximumHeight(240);
+  layout->addWidget(sessionRecords);
 
   connect(openB, &QPushButton::clicked, this, [this] {
     const QStringList files = QFileDialog::getOpenFileNames(this, tr("Oscilloscope CSV exports"), doc_->folder(),
@@ -92,7 +99,7 @@ ImportPage::ImportPage(SessionDocument* doc, QWidget* parent) : QWidget(parent),
     if (!queue_.isEmpty()) openFile(queue_.takeFirst());
   });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) {
-    status_->setText(QString("<span style='color:#d50000'>%1</span>").arg(m.toHtmlEscaped()));
+    status_->setText(errorHtml(m));
     emit importFailed(m);
     if (!queue_.isEmpty()) openFile(queue_.takeFirst());
   });
@@ -146,7 +153,7 @@ void ImportPage::show(const QString& path) {
                             QString::number(c.clippedSamples), QString::number(c.invalidSamples), mapped};
     for (int k = 0; k < cells.size(); ++k) {
       auto* it = new QTableWidgetItem(cells[k]);
-      if ((k == 6 && c.clippedSamples) || (k == 7 && c.invalidSamples)) it->setForeground(QColor(213, 0, 0));
+      if ((k == 6 && c.clippedSamples) || (k == 7 && c.invalidSamples)) it->setForeground(statusColour(StatusTone::Error));
       table_->setItem(i, k, it);
     }
   }

@@ -20,6 +20,7 @@ namespace spud::gui {
 class BackgroundJob;
 class PlotWidget;
 class SessionDocument;
+class ImpactTestsEditor;
 class ShakerRecordsEditor;
 
 class ImportPage : public QWidget {
@@ -34,6 +35,7 @@ class ImportPage : public QWidget {
   QTableWidget* channelTable() const { return table_; }
   PlotWidget* plots() const { return plots_; }
   ShakerRecordsEditor* shakerRecords() const { return records_; }
+  ImpactTestsEditor* hammerRecords() const { return hammer_; }
 
  signals:
   void imported(const QString& path);
@@ -52,6 +54,7 @@ class ImportPage : public QWidget {
   QTableWidget* table_;
   PlotWidget* plots_;
   ShakerRecordsEditor* records_;
+  ImpactTestsEditor* hammer_;
   std::shared_ptr<acq::ScopeRecord> record_;
   std::shared_ptr<acq::ScopeRecord> pending_;
   QString pendingPath_;

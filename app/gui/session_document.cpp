@@ -99,6 +99,16 @@ void SessionDocument::applyDynamicTests(const std::vector<DynamicTestSpec>& test
   emit dynamicTestsChanged();
 }
 
+void SessionDocument::setImpactTests(const std::vector<ImpactTestSpec>& tests, const QString& what) {
+  undo_.push(new SnapshotEditCommand<std::vector<ImpactTestSpec>, 6>(
+      [this](const std::vector<ImpactTestSpec>& t) { applyImpactTests(t); }, session_.impactTests, tests, what));
+}
+
+void SessionDocument::applyImpactTests(const std::vector<ImpactTestSpec>& tests) {
+  session_.impactTests = tests;
+  emit impactTestsChanged();
+}
+
 void SessionDocument::setImpactPeakHints(const std::vector<double>& hintsHz, const QString& what) {
   undo_.push(new SnapshotEditCommand<std::vector<double>, 5>([this](const std::vector<double>& h) { applyImpactPeakHints(h); },
                                                              cal::sessionPeakHints(session_), hintsHz, what));

@@ -1,8 +1,9 @@
 #pragma once
 // The session the window edits: the spud::Session, where it lives, whether it has
 // unsaved edits, and the undo stack of its edits. Pages read it and change it only
-// through setRig(), setChannels() and setIdentification() (undoable) so that every edit
-// can be undone and marks the document modified.
+// through its set...() calls (rig, channels, identification, shaker and hammer records,
+// picked peaks; each undoable) so that every edit can be undone and marks the document
+// modified.
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -47,6 +48,9 @@ class SessionDocument : public QObject {
   // Replaces the shaker records (label, scope record, drive WAV) undoably; validate first
   // (validateDynamicTests).
   void setDynamicTests(const std::vector<DynamicTestSpec>& tests, const QString& what);
+  // Replaces the hammer records (record, response channels) undoably; validate first
+  // (validateImpactTests).
+  void setImpactTests(const std::vector<ImpactTestSpec>& tests, const QString& what);
   // Sets the impact analysis' picked peaks (Hz; empty: automatic) undoably.
   void setImpactPeakHints(const std::vector<double>& hintsHz, const QString& what);
   // Apply without recording (used by the undo commands themselves).
@@ -54,6 +58,7 @@ class SessionDocument : public QObject {
   void applyChannels(const std::vector<ChannelSpec>& channels);
   void applyIdentification(const IdentificationSpec& id);
   void applyDynamicTests(const std::vector<DynamicTestSpec>& tests);
+  void applyImpactTests(const std::vector<ImpactTestSpec>& tests);
   void applyImpactPeakHints(const std::vector<double>& hintsHz);
 
  signals:
@@ -62,6 +67,7 @@ class SessionDocument : public QObject {
   void channelsChanged();   // channel map edited, undone or redone
   void identificationChanged();  // unknowns, bounds or band edited, undone or redone
   void dynamicTestsChanged();    // shaker records added, removed, relabelled or re-paired
+  void impactTestsChanged();     // hammer records added, removed or their channels changed
   void impactPeaksChanged();     // impact peaks picked by hand, or back to automatic
   void modifiedChanged(bool modified);
   void saved(const QString& folder);

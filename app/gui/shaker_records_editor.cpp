@@ -1,8 +1,6 @@
 #include "app/gui/shaker_records_editor.h"
 
-#include <QDir>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -13,6 +11,7 @@
 #include <algorithm>
 
 #include "app/gui/session_document.h"
+#include "app/gui/session_paths.h"
 #include "core/util/error.h"
 
 namespace spud::gui {
@@ -85,18 +84,10 @@ void ShakerRecordsEditor::reload() {
 }
 
 std::string ShakerRecordsEditor::relative(const QString& path, const std::string& field) {
-  if (doc_->folder().isEmpty()) {
-    status_->setText(tr("Save the session first: its records are named relative to its folder."));
-    return {};
-  }
-  const QString rel = QDir(doc_->folder()).relativeFilePath(QFileInfo(path).absoluteFilePath());
-  try {
-    doc_->session().resolve(rel.toStdString(), field);  // refuses paths leaving the folder
-  } catch (const std::exception& e) {
-    status_->setText(QString::fromStdString(e.what()) + tr(" (copy the file into the session folder first)"));
-    return {};
-  }
-  return rel.toStdString();
+  QString error;
+  const std::string rel = sessionRelativePath(*doc_, path, field, error);
+  if (rel.empty()) status_->setText(error);
+  return rel;
 }
 
 bool ShakerRecordsEditor::apply(const std::vector<DynamicTestSpec>& tests, const QString& what) {

@@ -105,6 +105,11 @@ void validateIdentification(const IdentificationSpec& id, const RigSpec& rig);
 // drive files inside the session folder and present (InputError "dynamic_tests[i].field").
 void validateDynamicTests(const Session& s);
 
+// The hammer records of impact_tests: each a file inside the session folder and present,
+// its response channels named and none twice (InputError "impact_tests[i].field"). Whether
+// the record holds those channels is the importer's to say (it reads the file).
+void validateImpactTests(const Session& s);
+
 // The session's manifest as writeSession writes it (unknown fields of `raw` kept).
 nlohmann::json sessionToJson(const Session& s);
 // Writes the session's manifest atomically (keeps unknown fields of `raw`).

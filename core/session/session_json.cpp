@@ -136,6 +136,22 @@ void validateDynamicTests(const Session& s) {
   }
 }
 
+void validateImpactTests(const Session& s) {
+  for (size_t i = 0; i < s.impactTests.size(); ++i) {
+    const ImpactTestSpec& t = s.impactTests[i];
+    std::string p = "impact_tests[";
+    p += std::to_string(i);
+    p += "]";
+    if (!fs::is_regular_file(s.resolve(t.record, p + ".record")))
+      throw InputError(p + ".record", "no file '" + t.record + "' in the session folder");
+    for (size_t c = 0; c < t.channels.size(); ++c) {
+      if (t.channels[c].empty()) throw InputError(p + ".channels", "a channel name is empty");
+      for (size_t k = 0; k < c; ++k)
+        if (t.channels[k] == t.channels[c]) throw InputError(p + ".channels", "channel '" + t.channels[c] + "' is named twice");
+    }
+  }
+}
+
 void validateIdentification(const IdentificationSpec& id, const RigSpec& rig) {
   parseIdentification(identificationToJson(id), rig, "identification settings");  // the reader's checks
 }
@@ -270,6 +286,17 @@ json sessionToJson(const Session& s) {
     dynamic.push_back(std::move(d));
   }
   j["dynamic_tests"] = std::move(dynamic);
+  // Hammer records, merged the same way.
+  const std::map<std::string, json> oldImpact = entriesByKey(j, "impact_tests", "record");
+  json impacts = json::array();
+  for (const ImpactTestSpec& t : s.impactTests) {
+    const auto it = oldImpact.find(t.record);
+    json d = it != oldImpact.end() ? it->second : json::object();
+    d["record"] = t.record;
+    d["channels"] = t.channels;
+    impacts.push_back(std::move(d));
+  }
+  if (!impacts.empty() || j.contains("impact_tests")) j["impact_tests"] = std::move(impacts);
   if (s.identification) {
     json id = j.contains("identification") && j["identification"].is_object() ? j["identification"] : json::object();
     id.update(identificationToJson(*s.identification));  // fields SpudLab does not know stay

@@ -18,6 +18,7 @@
 #include "app/gui/campaign_page.h"
 #include "app/gui/channel_map_editor.h"
 #include "app/gui/excitation_page.h"
+#include "app/gui/impact_tests_editor.h"
 #include "app/gui/import_page.h"
 #include "app/gui/main_window.h"
 #include "app/gui/modes_page.h"
@@ -253,6 +254,58 @@ class MainWindowTest : public QObject {
     QVERIFY(rec->removeRecord(before));
     w.document()->undoStack()->undo();  // the removal
     QCOMPARE(w.document()->session().dynamicTests.size(), size_t(before + 1));
+  }
+
+  void hammerRecordsAndTheirChannelsAreEditedAgainstTheRecordItself() {
+    using spud::gui::ImpactTestsEditor;
+    QTemporaryDir dir;
+    MainWindow w;
+    w.setInteractive(false);
+    QVERIFY(w.openSession(defaultSession()));
+    const QString folder = dir.filePath("s");
+    QVERIFY(w.saveSessionAs(folder));
+    QVERIFY(QDir(folder).mkpath("impact"));
+    const QString demoHit = QString(SPUDLAB_RESOURCE_DIR) + "/sessions/demo/impact/hit01.csv";  // CH1, CH2, CH7
+    QVERIFY(QFile::copy(demoHit, folder + "/impact/hit01.csv"));
+    QVERIFY(QFile::copy(demoHit, folder + "/impact/hit02.csv"));
+    QVERIFY(QFile::copy(demoHit, dir.filePath("outside.csv")));
+    ImpactTestsEditor* hammer = w.importPage()->hammerRecords();
+    QSignalSpy changed(w.document(), &spud::gui::SessionDocument::impactTestsChanged);
+    const auto& tests = w.document()->session().impactTests;
+    const std::size_t before = tests.size();
+    QVERIFY2(hammer->addRecord(folder + "/impact/hit01.csv", {"CH2", "CH7"}), qPrintable(hammer->statusText()));
+    QCOMPARE(tests.back().record, std::string("impact/hit01.csv"));  // relative to the folder
+    QCOMPARE(tests.back().channels, (std::vector<std::string>{"CH2", "CH7"}));
+    // Without channels, a new record takes those of the previous one.
+    QVERIFY2(hammer->addRecord(folder + "/impact/hit02.csv"), qPrintable(hammer->statusText()));
+    QCOMPARE(tests.back().channels, (std::vector<std::string>{"CH2", "CH7"}));
+    QCOMPARE(hammer->table()->rowCount(), static_cast<int>(before + 2));
+    QCOMPARE(changed.count(), 2);
+    // Refused, each with its reason: a channel the record does not hold, a channel named
+    // twice, a file outside the folder, a missing file.
+    const int row = static_cast<int>(before + 1);
+    QVERIFY(!hammer->setChannels(row, {"CH2", "CH5"}));
+    QVERIFY2(hammer->statusText().contains("impact_tests[" + QString::number(row) + "].channels: no channel 'CH5' in impact/hit02.csv (it holds CH1, CH2, CH7)"),
+             qPrintable(hammer->statusText()));
+    QVERIFY(!hammer->setChannels(row, {"CH2", "CH2"}));
+    QVERIFY2(hammer->statusText().contains("named twice"), qPrintable(hammer->statusText()));
+    QVERIFY(!hammer->addRecord(dir.filePath("outside.csv")));
+    QVERIFY2(hammer->statusText().contains("leaves the session folder"), qPrintable(hammer->statusText()));
+    QVERIFY(!hammer->addRecord(folder + "/impact/hit09.csv"));
+    QVERIFY2(hammer->statusText().contains("hit09.csv"), qPrintable(hammer->statusText()));
+    QCOMPARE(tests.size(), before + 2);
+    // An edit through the table's cell, as the technician types it.
+    hammer->table()->item(row, 1)->setText("CH1, CH2");
+    QTRY_COMPARE(tests.back().channels, (std::vector<std::string>{"CH1", "CH2"}));
+    // Saved and read back by the session reader; undo walks back to the file's list.
+    QVERIFY(w.saveSessionAs(folder));
+    const spud::Session back = spud::readSession(folder.toStdString());
+    QCOMPARE(back.impactTests.size(), before + 2);
+    QCOMPARE(back.impactTests.back().channels, (std::vector<std::string>{"CH1", "CH2"}));
+    QVERIFY(hammer->removeRecord(row));
+    QCOMPARE(tests.size(), before + 1);
+    for (int i = 0; i < 4; ++i) w.document()->undoStack()->undo();
+    QCOMPARE(tests.size(), before);
   }
 
   void saveAsWritesASessionThatReadsBack() {
