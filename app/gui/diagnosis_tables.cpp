@@ -5,6 +5,8 @@
 #include <QTableWidget>
 #include <cmath>
 
+#include "app/gui/palette.h"
+
 namespace spud::gui {
 
 namespace {
@@ -89,7 +91,7 @@ void fillStageTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     t->setItem(i, 3, numberItem(g.noiseFloor));
     t->setItem(i, 4, numberItem(g.z));
     auto* flag = textItem(g.significant ? QObject::tr("GAP") : QObject::tr("at the noise floor"));
-    if (g.significant) flag->setForeground(QColor(213, 0, 0));
+    if (g.significant) flag->setForeground(statusColour(StatusTone::Error));
     t->setItem(i, 5, flag);
     t->setItem(i, 6, textItem(details, joined(g.details, QStringLiteral("\n"))));
   }
@@ -107,7 +109,7 @@ void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     t->setItem(i, 2, textItem(QString::fromStdString(c.parameter)));
     auto* value = fitted ? numberItem(c.value, 5) : textItem(QObject::tr("not fitted"));
     if (!c.atBound.empty()) {
-      value->setForeground(QColor(166, 102, 0));
+      value->setForeground(statusColour(StatusTone::Warning));
       value->setToolTip(QObject::tr("At a search bound: %1").arg(joined(c.atBound, QStringLiteral(", "))));
     }
     t->setItem(i, 3, value);
@@ -115,7 +117,7 @@ void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     t->setItem(i, 5, textItem(QString::fromStdString(c.unit)));
     t->setItem(i, 6, numberItem(c.heldoutShrinkPct, 4));
     auto* sig = textItem(c.significant ? QObject::tr("yes") : c.validated ? QObject::tr("no") : QObject::tr("not checked"));
-    if (c.significant) sig->setForeground(QColor(0, 120, 60));
+    if (c.significant) sig->setForeground(statusColour(StatusTone::Good));
     t->setItem(i, 7, sig);
     t->setItem(i, 8, fitted ? numberItem(c.bic - c.bicBaseline, 5) : textItem(QStringLiteral("–")));
     t->setItem(i, 9, fitted ? numberItem(c.bic, 5) : textItem(QStringLiteral("–")));
@@ -130,7 +132,7 @@ void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     t->setItem(row, 7, textItem(QObject::tr("not testable")));
     t->setItem(row, 12, textItem(QString::fromStdString(n.reason)));
     for (int c = 0; c < t->columnCount(); ++c)
-      if (QTableWidgetItem* item = t->item(row, c)) item->setForeground(QColor(120, 120, 120));
+      if (QTableWidgetItem* item = t->item(row, c)) item->setForeground(statusColour(StatusTone::Muted));
   }
   t->resizeColumnsToContents();
 }

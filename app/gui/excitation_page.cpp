@@ -21,6 +21,7 @@
 #include "app/gui/background_job.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "app/gui/status_text.h"
 #include "app/plot/excitation_figure.h"
 #include "core/util/error.h"
 
@@ -131,7 +132,7 @@ ExcitationPage::ExcitationPage(SessionDocument* doc, QWidget* parent) : QWidget(
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) {
     onFinished_ = {};
     setBusy(false);
-    status_->setText(tr("<span style='color:#d50000'>%1</span>").arg(m.toHtmlEscaped()));
+    status_->setText(errorHtml(m));
   });
 }
 
@@ -170,7 +171,7 @@ void ExcitationPage::generate() {
   try {
     o = options();
   } catch (const std::exception& e) {
-    status_->setText(tr("<span style='color:#d50000'>%1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+    status_->setText(errorHtml(QString::fromStdString(e.what())));
     return;
   }
   auto result = std::make_shared<std::vector<acq::Excitation>>();
@@ -232,7 +233,7 @@ void ExcitationPage::writeTo(const QString& folder, bool overwrite) {
   try {
     o = options();
   } catch (const std::exception& e) {
-    status_->setText(tr("<span style='color:#d50000'>%1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+    status_->setText(errorHtml(QString::fromStdString(e.what())));
     return;
   }
   auto written = std::make_shared<std::vector<acq::ExcitationFile>>();

@@ -22,6 +22,7 @@
 #include <map>
 
 #include "app/gui/background_job.h"
+#include "app/gui/palette.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "core/util/error.h"
@@ -434,7 +435,7 @@ void IdentificationPage::addResultRow(const IdentifiedRecord& r) {
   for (int c = 0; c < cells.size(); ++c) {
     auto* item = new QTableWidgetItem(cells[c]);
     if (c == 8 && !bound.isEmpty()) {
-      item->setForeground(QColor(213, 0, 0));
+      item->setForeground(statusColour(StatusTone::Error));
       item->setToolTip(tr("The search ended on its bound: the value is a limit, not an estimate"));
     }
     table_->setItem(row, c, item);

@@ -1,11 +1,14 @@
 // spudlab: the SpudLab desktop application.
 //   spudlab [SESSION_FOLDER]
 //   spudlab --screenshots DIR [--scope CSV] [SESSION_FOLDER]   (pictures of every page)
+//   --palette light|dark|system                                (colours; system by default)
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
+#include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "app/gui/palette.h"
 #include "app/gui/screenshot_tour.h"
 
 int main(int argc, char** argv) {
@@ -20,9 +23,15 @@ int main(int argc, char** argv) {
   cli.addPositionalArgument("session", "session folder or session.json to open");
   QCommandLineOption shots("screenshots", "save a picture of each page into DIR and quit", "DIR");
   QCommandLineOption scope("scope", "scope CSV to import for the Import page picture", "CSV");
+  QCommandLineOption palette("palette", "colours: light, dark or system (the platform's; the default)", "NAME", "system");
   cli.addOption(shots);
   cli.addOption(scope);
+  cli.addOption(palette);
   cli.process(app);
+  if (!spud::gui::applyPalette(app, cli.value(palette))) {
+    std::fprintf(stderr, "spudlab: --palette must be light, dark or system, not '%s'\n", qPrintable(cli.value(palette)));
+    return 2;
+  }
 
   spud::gui::MainWindow w;
   const bool tour = cli.isSet(shots);

@@ -11,9 +11,10 @@
 #include "app/gui/background_job.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
+#include "app/gui/status_text.h"
 #include "app/plot/rig_figure.h"
-#include "core/session/session_model.h"
 #include "core/model/damping.h"
+#include "core/session/session_model.h"
 
 namespace spud::gui {
 
@@ -46,7 +47,7 @@ ModesPage::ModesPage(SessionDocument* doc, QWidget* parent) : QWidget(parent), d
   connect(doc_, &SessionDocument::rigChanged, this, &ModesPage::recompute);
   connect(doc_, &SessionDocument::sessionReplaced, this, &ModesPage::recompute);
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) {
-    status_->setText(QString("<span style='color:#d50000'>%1</span>").arg(m.toHtmlEscaped()));
+    status_->setText(errorHtml(m));
     table_->setRowCount(0);
     plot_->setFigure(nullptr);
     plot_->setPlaceholder(m);

@@ -13,11 +13,12 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "app/gui/palette.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
 #include "app/plot/rig_figure.h"
-#include "core/session/session_model.h"
 #include "core/model/builtin_rigs.h"
+#include "core/session/session_model.h"
 #include "core/util/error.h"
 
 namespace spud::gui {
@@ -120,7 +121,9 @@ RigPage::RigPage(SessionDocument* doc, QWidget* parent) : QWidget(parent), doc_(
   error_ = new QLabel;
   error_->setObjectName("rigError");
   error_->setWordWrap(true);
-  error_->setStyleSheet("color: #d50000;");
+  QPalette errorPalette = error_->palette();
+  errorPalette.setColor(QPalette::WindowText, statusColour(StatusTone::Error));
+  error_->setPalette(errorPalette);
   formLayout->addWidget(error_);
   split->addWidget(formSide);
   drawing_ = new PlotWidget;
