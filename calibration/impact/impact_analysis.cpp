@@ -197,6 +197,7 @@ ImpactSummary analyseImpacts(const std::vector<ImpactRecord>& records, const Imp
     fo.kHigh = std::min<Eigen::Index>(s.averagedPower.size() - 2, k + hw);
     fo.fInit = e.quadraticFrequency;
     fo.zetaInit = zhpRaw > 0.0 ? zhpRaw : 0.02;
+    fo.zeroPadFactor = o.zeroPadFactor;
 
     std::vector<double> jac;
     double fitSe2 = 0.0;

@@ -56,6 +56,10 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
         new SpectrumMagnitude{kTwoPi * k * o.df, std::abs(X[k]) / scale, o.sampleRate, aScale});
     problem.AddResidualBlock(cost, nullptr, p);
   }
+  // A magnitude-only fit cannot see a common phase of A and C (it shows only through the
+  // small negative-frequency term): left free, that phase is a near-flat valley in which
+  // Levenberg-Marquardt crawls to its iteration limit. A is held real.
+  problem.SetManifold(p, new ceres::SubsetManifold(6, {3}));
   problem.SetParameterLowerBound(p, 1, 1e-6);
   problem.SetParameterLowerBound(p, 0, o.kLow * o.df);
   problem.SetParameterUpperBound(p, 0, o.kHigh * o.df);
@@ -68,7 +72,7 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
   ceres::Solve(so, &problem, &ss);
 
   SdofFitSummary s;
-  s.converged = ss.IsSolutionUsable();
+  s.converged = ss.IsSolutionUsable() && ss.termination_type == ceres::CONVERGENCE;
   s.message = ss.BriefReport();
   s.dampedFrequency = p[0];
   s.decayRate = p[1];
@@ -89,7 +93,7 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
     cov.GetCovarianceBlock(p, p, C);
     const int dof = static_cast<int>(o.kHigh - o.kLow + 1) - 6;
     const double s2 = dof > 0 ? 2.0 * ss.final_cost / dof : 0.0;
-    s.frequencyStdError = std::sqrt(std::max(C[0] * s2, 0.0));
+    s.frequencyStdError = std::sqrt(std::max(C[0] * s2 * std::max(1, o.zeroPadFactor), 0.0));
   }
   return s;
 }

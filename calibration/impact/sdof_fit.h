@@ -19,6 +19,10 @@ struct SdofFitOptions {
   Eigen::Index kHigh = 0;
   double fInit = 0.0;        // Hz, initial damped frequency (e.g. quadraticPeak)
   double zetaInit = 0.02;    // initial damping ratio (e.g. halfPowerDamping)
+  // Lines per independent line: the segment's zero-pad factor. Padded lines are
+  // interpolated, not new data, so the least-squares covariance (which counts every line
+  // as independent) is scaled by it.
+  int zeroPadFactor = 1;
 };
 
 struct SdofFitSummary {
@@ -27,7 +31,7 @@ struct SdofFitSummary {
   double naturalFrequency = 0.0;  // Hz, sqrt(fd^2 + (sigma/2pi)^2)
   double dampingRatio = 0.0;      // of the data as fitted (window damping included)
   double decayRate = 0.0;         // sigma, 1/s
-  double frequencyStdError = 0.0; // Hz, from ceres::Covariance (correlated padded lines: optimistic)
+  double frequencyStdError = 0.0; // Hz, from ceres::Covariance, scaled for the padded lines
   double amplitude = 0.0;         // |A| in spectrum units
   double rmsResidual = 0.0;       // relative to the band's peak magnitude
   std::string message;
