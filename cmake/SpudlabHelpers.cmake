@@ -50,7 +50,9 @@ function(spudlab_gui_test name)
   add_test(NAME ${name} COMMAND ${name})
   # Qt Test's own watchdog (5 min per test function by default) follows the test's
   # timeout: the sanitizer build needs the time, a hang is still stopped.
+  # COST: on a clean build CTest has no timings yet; the long page tests (10-25 min
+  # timeouts, minutes under the sanitizer) start first instead of last in `ctest -j`.
   math(EXPR _ms "${T_TIMEOUT} * 1000")
-  set_tests_properties(${name} PROPERTIES LABELS "gui;${T_LABEL}" TIMEOUT ${T_TIMEOUT}
+  set_tests_properties(${name} PROPERTIES LABELS "gui;${T_LABEL}" TIMEOUT ${T_TIMEOUT} COST ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${_ms}")
 endfunction()
