@@ -1,16 +1,14 @@
 #include "app/gui/impact_tests_editor.h"
 
 #include <QFileDialog>
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
-#include <QVBoxLayout>
 #include <exception>
 
 #include "acquisition/scope/scope_import.h"
+#include "app/gui/record_editor_layout.h"
 #include "app/gui/session_document.h"
 #include "app/gui/session_paths.h"
 
@@ -37,25 +35,12 @@ ImpactTestsEditor::ImpactTestsEditor(SessionDocument* doc, QWidget* parent) : QW
   table_ = new QTableWidget(0, 2);
   table_->setObjectName("hammerRecords");
   table_->setHorizontalHeaderLabels({tr("Hammer record"), tr("Response channels")});
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setToolTip(tr("Paths are relative to the session folder; double-click the channels to change them "
                         "(comma-separated, as the record names them: CH2, CH7)"));
   auto* add = new QPushButton(tr("Add hammer record…"));
   add->setToolTip(tr("A scope CSV of hammer hits inside the session folder"));
   auto* remove = new QPushButton(tr("Remove"));
-  status_ = new QLabel;
-  status_->setWordWrap(true);
-  status_->setTextFormat(Qt::PlainText);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(add);
-  buttons->addWidget(remove);
-  buttons->addStretch();
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(table_, 1);
-  layout->addLayout(buttons);
-  layout->addWidget(status_);
+  status_ = layOutRecordEditor(this, table_, {add, remove});
 
   connect(add, &QPushButton::clicked, this, [this] {
     const QString csv = QFileDialog::getOpenFileName(this, tr("Hammer record"), doc_->folder(), tr("Scope CSV (*.csv *.CSV)"));

@@ -1,15 +1,13 @@
 #include "app/gui/shaker_records_editor.h"
 
 #include <QFileDialog>
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
-#include <QVBoxLayout>
 #include <algorithm>
 
+#include "app/gui/record_editor_layout.h"
 #include "app/gui/session_document.h"
 #include "app/gui/session_paths.h"
 #include "core/util/error.h"
@@ -20,26 +18,12 @@ ShakerRecordsEditor::ShakerRecordsEditor(SessionDocument* doc, QWidget* parent) 
   table_ = new QTableWidget(0, 3);
   table_->setObjectName("shakerRecords");
   table_->setHorizontalHeaderLabels({tr("Label"), tr("Scope record"), tr("Drive WAV")});
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setToolTip(tr("Paths are relative to the session folder; double-click a label to rename it"));
   auto* add = new QPushButton(tr("Add record…"));
   add->setToolTip(tr("A scope CSV inside the session folder, then the drive WAV that made it"));
   auto* pair = new QPushButton(tr("Pair drive WAV…"));
   auto* remove = new QPushButton(tr("Remove"));
-  status_ = new QLabel;
-  status_->setWordWrap(true);
-  status_->setTextFormat(Qt::PlainText);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(add);
-  buttons->addWidget(pair);
-  buttons->addWidget(remove);
-  buttons->addStretch();
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(table_, 1);
-  layout->addLayout(buttons);
-  layout->addWidget(status_);
+  status_ = layOutRecordEditor(this, table_, {add, pair, remove});
 
   connect(add, &QPushButton::clicked, this, [this] {
     const QString csv = QFileDialog::getOpenFileName(this, tr("Scope record"), doc_->folder(), tr("Scope CSV (*.csv *.CSV)"));

@@ -23,4 +23,10 @@ struct LowerLegCase {
   }
 };
 
+// One case per test executable: the model and its reduction are built once.
+inline const LowerLegCase& lab() {
+  static const LowerLegCase c;
+  return c;
+}
+
 }  // namespace spud::test

@@ -8,13 +8,9 @@
 
 using namespace spud;
 using namespace spud::ident;
+using spud::test::lab;
 
 namespace {
-
-const test::LowerLegCase& lab() {
-  static const test::LowerLegCase c;
-  return c;
-}
 
 IdentifyOptions quick() {
   IdentifyOptions o;

@@ -15,13 +15,8 @@
 
 using namespace spud;
 using namespace spud::ident;
+using spud::test::lab;
 
-namespace {
-const test::LowerLegCase& lab() {
-  static const test::LowerLegCase c;
-  return c;
-}
-}  // namespace
 
 TEST(ReducedSubstructure, EqualsTheFullSubstructureTransfer) {
   const auto& c = lab();

@@ -35,6 +35,13 @@ class MainWindowTest : public QObject {
   Q_OBJECT
  private:
   QString defaultSession() const { return QString(SPUDLAB_RESOURCE_DIR) + "/sessions/default"; }
+  // Opens the default session in `w` and saves it as dir/s, a folder records can be put in;
+  // "" if either fails.
+  QString savedDefaultSession(MainWindow& w, const QTemporaryDir& dir) const {
+    w.setInteractive(false);
+    const QString folder = dir.filePath("s");
+    return w.openSession(defaultSession()) && w.saveSessionAs(folder) ? folder : QString();
+  }
   QString scopeCsv() const { return QString(SPUDLAB_TEST_DATA_DIR) + "/scope/keysight-overflow-markers.csv"; }
 
  private slots:
@@ -221,10 +228,8 @@ class MainWindowTest : public QObject {
     using spud::gui::ShakerRecordsEditor;
     QTemporaryDir dir;
     MainWindow w;
-    w.setInteractive(false);
-    QVERIFY(w.openSession(defaultSession()));
-    const QString folder = dir.filePath("s");
-    QVERIFY(w.saveSessionAs(folder));
+    const QString folder = savedDefaultSession(w, dir);
+    QVERIFY(!folder.isEmpty());
     QVERIFY(QDir(folder).mkpath("dynamic") && QDir(folder).mkpath("excitation"));
     for (const QString& f : {folder + "/dynamic/F01.csv", folder + "/excitation/force01.wav", dir.filePath("outside.csv")}) {
       QFile file(f);
@@ -260,10 +265,8 @@ class MainWindowTest : public QObject {
     using spud::gui::ImpactTestsEditor;
     QTemporaryDir dir;
     MainWindow w;
-    w.setInteractive(false);
-    QVERIFY(w.openSession(defaultSession()));
-    const QString folder = dir.filePath("s");
-    QVERIFY(w.saveSessionAs(folder));
+    const QString folder = savedDefaultSession(w, dir);
+    QVERIFY(!folder.isEmpty());
     QVERIFY(QDir(folder).mkpath("impact"));
     const QString demoHit = QString(SPUDLAB_RESOURCE_DIR) + "/sessions/demo/impact/hit01.csv";  // CH1, CH2, CH7
     QVERIFY(QFile::copy(demoHit, folder + "/impact/hit01.csv"));
