@@ -249,6 +249,7 @@ void DiagnosisPage::showResult(const Result& r) {
   if (!r.report.candidates.empty()) showCandidate(0);
   QStringList notes;
   for (const std::string& n : r.report.notes) notes << QString::fromStdString(n);
+  for (const std::string& w : r.report.allWarnings()) notes << tr("Warning: ") + QString::fromStdString(w);
   notes_->setText(notes.join(QLatin1Char('\n')));
   status_->setText(tr("Diagnosed: %1 candidate effect(s), %2 not testable, %3 folds. The verdict:")
                        .arg(r.report.candidates.size())

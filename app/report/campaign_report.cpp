@@ -177,16 +177,19 @@ void diagnosisSection(std::ostringstream& o, const ordered_json& c) {
              g.value("significant", false) ? "<b>yes</b>" : "no"});
   }
   if ((*r)["baseline"].contains("location")) o << "<p>Located: " << text((*r)["baseline"]["location"], "region") << "</p>\n";
-  Table t(o, {"candidate effect", "parameter", "held-out shrink (%)", "significant", "support k<sub>r</sub> after"});
-  for (const auto& cand : (*r)["candidates"]) {
-    std::string param;
-    for (const auto& [k, v] : cand["parameters"].items())
-      param = escapeHtml(k) + " = " + (v.is_number() ? fmt(v.get<double>()) : std::string("&ndash;")) + " " + text(cand, "unit");
-    std::string name = text(cand, "effect");
-    if (cand.contains("channel")) name += " (" + text(cand, "channel") + ")";
-    t.row({name, param, num(cand, "heldout_shrink_pct", "%.1f"), cand.value("significant", false) ? "<b>yes</b>" : "no",
-           num(cand, "support_kr_after", "%.1f")});
+  {
+    Table t(o, {"candidate effect", "parameter", "held-out shrink (%)", "significant", "support k<sub>r</sub> after"});
+    for (const auto& cand : (*r)["candidates"]) {
+      std::string param;
+      for (const auto& [k, v] : cand["parameters"].items())
+        param = escapeHtml(k) + " = " + (v.is_number() ? fmt(v.get<double>()) : std::string("&ndash;")) + " " + text(cand, "unit");
+      std::string name = text(cand, "effect");
+      if (cand.contains("channel")) name += " (" + text(cand, "channel") + ")";
+      t.row({name, param, num(cand, "heldout_shrink_pct", "%.1f"), cand.value("significant", false) ? "<b>yes</b>" : "no",
+             num(cand, "support_kr_after", "%.1f")});
+    }
   }
+  warnings(o, *r);  // fits that stopped at their iteration limit
 }
 
 }  // namespace

@@ -122,6 +122,12 @@ class Steps {
 
 }  // namespace
 
+std::vector<std::string> DiagnosisReport::allWarnings() const {
+  std::vector<std::string> all = warnings;
+  for (const CandidateResult& c : candidates) all.insert(all.end(), c.warnings.begin(), c.warnings.end());
+  return all;
+}
+
 DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   if (!s.identification) throw InputError("session.json", "the session has no identification block");
   if (o.folds < 2) throw InputError("--folds", "needs at least 2 folds (got " + std::to_string(o.folds) + ")");
@@ -147,6 +153,8 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   Dynamic dyn;
   dyn.session = &s;
   dyn.lo = id.bandLowHz, dyn.hi = id.bandHighHz;
+  if (o.fitIterations < 1) throw InputError("diagnosis options", "fitIterations must be at least 1");
+  dyn.fitIterations = o.fitIterations;
   for (const UnknownBounds& b : id.unknowns) {
     if (b.name == "support_kr") dyn.kr = {b.name, b.min, b.max};
     if (b.name == "alpha") dyn.alpha = {b.name, b.min, b.max};
@@ -213,6 +221,10 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   dynStage.stage = "dynamic";
   if (haveDynamic) {
   baseAll = fitDynamic(dyn, allRecs, baseLayout, {}, starts, {});
+  const auto noteBaseline = [&](const FitResult& fit, const std::string& what) {
+    if (const std::string n = convergenceNote(fit, "baseline, " + what); !n.empty()) rep.warnings.push_back(n);
+  };
+  noteBaseline(baseAll, "every record");
   steps.done("baseline: identified on every record");
   {
     std::shared_ptr<ident::ReducedSubstructure> keep;
@@ -230,6 +242,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   for (int f = 0; f < K; ++f) {
     const auto train = complement(nrec, folds[static_cast<size_t>(f)]);
     baseFold.push_back(fitDynamic(dyn, train, baseLayout, {}, {baseAll.p}, {}));
+    noteBaseline(baseFold.back(), "training records of fold " + std::to_string(f + 1));
     baseHeld.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {}, baseFold.back().p));
     steps.done("baseline: fold " + std::to_string(f + 1) + " of " + std::to_string(K));
   }
@@ -237,6 +250,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   // Per record: consistency of the fixity across the force signals.
   for (int r = 0; r < nrec; ++r) {
     const FitResult one = fitDynamic(dyn, {r}, baseLayout, {}, {baseAll.p}, {});
+    noteBaseline(one, "record " + std::to_string(r + 1));
     rep.recordKr.push_back(one.p.supportKr);
     rep.recordKrSe.push_back(one.krSe);
     steps.done("baseline: record " + std::to_string(r + 1) + " of " + std::to_string(nrec));
@@ -312,11 +326,13 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       for (int f = 0; f < K; ++f) {
         const auto trainRecs = complement(nrec, folds[static_cast<size_t>(f)]);
         const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, {baseFold[static_cast<size_t>(f)].p}, effectStarts);
+        if (const std::string n = convergenceNote(fr, c.name() + ", fold " + std::to_string(f + 1)); !n.empty()) cr.warnings.push_back(n);
         train += fr.chi2 / static_cast<double>(fr.residuals);
         held.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {{&c, fr.effectValues[0]}}, fr.p));
         steps.done(c.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
       }
       const FitResult all = fitDynamic(dyn, allRecs, l, {}, {baseAll.p}, effectStarts);
+      if (const std::string n = convergenceNote(all, c.name() + ", every record"); !n.empty()) cr.warnings.push_back(n);
       cr.value = all.effectValues[0];
       cr.stdError = all.effectSe.empty() ? 0.0 : all.effectSe[0];
       cr.supportKrAfter = all.p.supportKr;

@@ -44,6 +44,9 @@ struct DiagnosisOptions {
   // new effect), and a candidate explains the gap only when it shrinks it by this much.
   double minDynamicExcess = 0.01;
   double minShrinkPct = 20.0;
+  // Levenberg-Marquardt iterations of each shaker-record fit (3-6 suffice on the demo); a
+  // fit that stops at the limit is reported (notes, candidates' warnings).
+  int fitIterations = 30;
   ResidualOptions residual;
   std::vector<std::string> records;  // labels to use (empty: all)
   // Hooks for a front end that runs the diagnosis in the background; neither changes a
@@ -99,6 +102,7 @@ struct CandidateResult {
   double bic = 0.0, bicBaseline = 0.0;
   double supportKrAfter = 0.0;
   std::vector<std::string> atBound;  // fitted unknowns that ended at a search bound (support_kr, the effect's)
+  std::vector<std::string> warnings;  // fits that stopped at their iteration limit, with the values there
   std::map<std::string, double> stageZAfter, stageZBefore;
   std::vector<MapCell> mapAfter;
   std::string name() const { return channel.empty() ? effect : effect + "(" + channel + ")"; }
@@ -125,6 +129,10 @@ struct DiagnosisReport {
     std::string revealingStage;
   } verdict;
   std::vector<std::string> notes;
+  // Baseline fits that stopped at their iteration limit; the candidates carry their own.
+  std::vector<std::string> warnings;
+  // These and every candidate's warnings, the candidate named in each.
+  std::vector<std::string> allWarnings() const;
 };
 
 // Runs the whole diagnosis on a session. Throws InputError for sessions it cannot

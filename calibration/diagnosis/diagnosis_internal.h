@@ -35,6 +35,7 @@ struct Dynamic {
   // (alpha, beta) = g (alphaRef, betaRef), g in [0, gMax] (the session's bounds).
   double alphaRef = 0.0, betaRef = 0.0, gMax = 1.0;
   double krStatic = 0.0;
+  int fitIterations = 30;  // DiagnosisOptions::fitIterations
   std::shared_ptr<ident::ReducedSubstructure> base;
   std::vector<Eigen::MatrixXd> floorOf;  // per record: S_rr S_ff / n_eff of the baseline, fit band
   // The session's substructure on a mesh twice as fine: what the model's own discretisation
@@ -128,8 +129,14 @@ struct FitResult {
   double chi2 = 0.0;
   long residuals = 0;
   bool ok = false;
+  bool converged = false;  // Ceres stopped on a tolerance, not at its iteration limit
+  int iterations = 0;
   std::vector<double> x;  // the fitted unknowns on [0, 1]
 };
+
+// "" for a converged fit, else what to tell: `what` (e.g. "fold 2") stopped without
+// converging, with the iteration count and the fitted fixity.
+std::string convergenceNote(const FitResult& fit, const std::string& what);
 
 inline double toUnit(double v, const ident::Unknown& u) { return (v - u.min) / (u.max - u.min); }
 inline double fromUnit(double x, const ident::Unknown& u) { return u.min + x * (u.max - u.min); }

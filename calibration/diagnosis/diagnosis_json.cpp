@@ -56,6 +56,7 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
     j["bic_baseline"] = c.bicBaseline;
     j["support_kr_after"] = c.supportKrAfter;
     j["at_bound"] = c.atBound;
+    j["warnings"] = c.warnings;
     cands.push_back(j);
   }
   ordered_json nt = ordered_json::array();
@@ -69,7 +70,7 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
                        {"support_kr_after", v.supportKrAfter},
                        {"equally_likely", v.equallyLikely}};
   verdict["discriminating_measurement"] = v.discriminatingMeasurement ? ordered_json(*v.discriminatingMeasurement) : ordered_json(nullptr);
-  return {{"baseline", base}, {"candidates", cands}, {"not_tested", nt}, {"verdict", verdict}, {"notes", r.notes}};
+  return {{"baseline", base}, {"candidates", cands}, {"not_tested", nt}, {"verdict", verdict}, {"notes", r.notes}, {"warnings", r.allWarnings()}};
 }
 
 }  // namespace spud::diag

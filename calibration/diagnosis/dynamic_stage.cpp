@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <ceres/ceres.h>
@@ -97,7 +98,7 @@ class DynamicFit {
     bound(0.0, 1.0);
     for (size_t e = 0; e < layout_.effects.size(); ++e) bound(0.0, 1.0);
     ceres::Solver::Options opt;
-    opt.max_num_iterations = 30;
+    opt.max_num_iterations = d_.fitIterations;
     opt.function_tolerance = 1e-6;
     opt.parameter_tolerance = 1e-6;
     opt.logging_type = ceres::SILENT;
@@ -110,6 +111,8 @@ class DynamicFit {
     fr.chi2 = 2.0 * sum.final_cost;
     fr.residuals = count_;
     fr.ok = sum.IsSolutionUsable();
+    fr.converged = fr.ok && sum.termination_type == ceres::CONVERGENCE;
+    fr.iterations = static_cast<int>(sum.iterations.size()) - 1;
     fr.x = x0;
     standardErrors(x0, fr);
     return fr;
@@ -179,6 +182,14 @@ FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layou
   // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
   // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
   return best;
+}
+
+std::string convergenceNote(const FitResult& fit, const std::string& what) {
+  if (fit.converged) return {};
+  char b[200];
+  std::snprintf(b, sizeof b, "%s: the fit stopped after %d iterations without converging (support_kr = %.6g N m/rad there)",
+                what.c_str(), fit.iterations, fit.p.supportKr);
+  return b;
 }
 
 GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::vector<Applied>& fx, const ident::SubstructureParameters& p) {
