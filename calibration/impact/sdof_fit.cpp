@@ -12,7 +12,10 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// Parameters: p[0] = f_d (Hz), p[1] = sigma (1/s), p[2..3] = A / aScale, p[4..5] = C.
+// Parameters: p[0] = f_d (Hz), p[1] = sigma (1/s), p[2] = A / aScale, p[3..4] = C.
+// A is real: a magnitude-only fit cannot see a common phase of A and C (it shows only
+// through the small negative-frequency term); left free, that phase is a near-flat valley
+// in which Levenberg-Marquardt crawled to its iteration limit.
 struct SpectrumMagnitude {
   double omega, measured, fs, aScale;
   template <typename T>
@@ -29,10 +32,10 @@ struct SpectrumMagnitude {
     T ur, ui, vr, vi;
     term((wd - omega) / fs, ur, ui);
     term((-wd - omega) / fs, vr, vi);
-    const T ar = p[2] * aScale, ai = p[3] * aScale;
+    const T ar = p[2] * aScale, ai = T(0.0);
     // A u + conj(A) v + C
-    const T re = ar * ur - ai * ui + ar * vr + ai * vi + p[4];
-    const T im = ar * ui + ai * ur + ar * vi - ai * vr + p[5];
+    const T re = ar * ur - ai * ui + ar * vr + ai * vi + p[3];
+    const T im = ar * ui + ai * ur + ar * vi - ai * vr + p[4];
     r[0] = sqrt(re * re + im * im + T(1e-30)) - measured;
     return true;
   }
@@ -49,17 +52,13 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
 
   const double sigma0 = std::max(o.zetaInit, 1e-4) * kTwoPi * o.fInit;
   const double aScale = sigma0 / o.sampleRate;  // |A| ~ peak x (1 - r0)
-  double p[6] = {o.fInit, sigma0, 1.0, 0.0, 0.0, 0.0};
+  double p[5] = {o.fInit, sigma0, 1.0, 0.0, 0.0};
   ceres::Problem problem;
   for (Eigen::Index k = o.kLow; k <= o.kHigh; ++k) {
-    auto* cost = new ceres::AutoDiffCostFunction<SpectrumMagnitude, 1, 6>(
+    auto* cost = new ceres::AutoDiffCostFunction<SpectrumMagnitude, 1, 5>(
         new SpectrumMagnitude{kTwoPi * k * o.df, std::abs(X[k]) / scale, o.sampleRate, aScale});
     problem.AddResidualBlock(cost, nullptr, p);
   }
-  // A magnitude-only fit cannot see a common phase of A and C (it shows only through the
-  // small negative-frequency term): left free, that phase is a near-flat valley in which
-  // Levenberg-Marquardt crawls to its iteration limit. A is held real.
-  problem.SetManifold(p, new ceres::SubsetManifold(6, {3}));
   problem.SetParameterLowerBound(p, 1, 1e-6);
   problem.SetParameterLowerBound(p, 0, o.kLow * o.df);
   problem.SetParameterUpperBound(p, 0, o.kHigh * o.df);
@@ -80,7 +79,7 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
   const double wn = std::sqrt(wd * wd + p[1] * p[1]);
   s.naturalFrequency = wn / kTwoPi;
   s.dampingRatio = p[1] / wn;
-  s.amplitude = std::hypot(p[2], p[3]) * aScale * scale;
+  s.amplitude = std::abs(p[2]) * aScale * scale;
   s.rmsResidual = std::sqrt(2.0 * ss.final_cost / static_cast<double>(o.kHigh - o.kLow + 1));
 
   ceres::Covariance::Options co;
@@ -89,9 +88,9 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
   ceres::Covariance cov(co);
   std::vector<std::pair<const double*, const double*>> blocks{{p, p}};
   if (s.converged && cov.Compute(blocks, &problem)) {
-    double C[36];
+    double C[25];
     cov.GetCovarianceBlock(p, p, C);
-    const int dof = static_cast<int>(o.kHigh - o.kLow + 1) - 6;
+    const int dof = static_cast<int>(o.kHigh - o.kLow + 1) - 5;
     const double s2 = dof > 0 ? 2.0 * ss.final_cost / dof : 0.0;
     s.frequencyStdError = std::sqrt(std::max(C[0] * s2 * std::max(1, o.zeroPadFactor), 0.0));
   }
