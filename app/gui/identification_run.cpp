@@ -60,13 +60,6 @@ IdentificationProgress::Update IdentificationProgress::take() {
 
 namespace {
 
-QString unitOf(const std::string& unknown) {
-  if (unknown == "support_kr") return "N m/rad";
-  if (unknown == "alpha") return "1/s";
-  if (unknown == "beta") return "s";
-  return {};
-}
-
 // The measured response of the lowest internal sensor against the one simulated with `p`:
 // 0.1 s of the fitted time history (time domain: more is a solid band at ~500 Hz), or the
 // auto-PSD on the band lines (frequency domain).
@@ -148,7 +141,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
 
       plot::IdentificationHistory header;
       header.record = QString("%1, %2 domain").arg(label, domainName);
-      for (const ident::Unknown& u : unknowns) header.unknowns.push_back(QString("%1 (%2)").arg(QString::fromStdString(u.name), unitOf(u.name)));
+      for (const ident::Unknown& u : unknowns) header.unknowns.push_back(QString("%1 (%2)").arg(QString::fromStdString(u.name), QString::fromLatin1(ident::unknownUnit(u.name))));
       header.generationsPerRun = st.generations;
       progress.beginRecord(header);
       const OverlayMaker overlay(setup.model(), rec, opt, header.record);

@@ -56,7 +56,8 @@ std::string describe(const SubstructureParameters& p, const std::vector<Unknown>
     out += u.name;
     out += " = ";
     out += v;
-    out += u.name == "support_kr" ? " N m/rad" : u.name == "alpha" ? " 1/s" : " s";
+    out += " ";
+    out += unknownUnit(u.name);
   }
   return out;
 }
@@ -71,6 +72,13 @@ SubstructureParameters parametersFromGenes(const Eigen::VectorXd& genes, const S
 double parameterValue(const SubstructureParameters& p, const std::string& name) {
   SubstructureParameters q = p;
   return slot(q, name);
+}
+
+const char* unknownUnit(const std::string& name) {
+  if (name == "support_kr") return "N m/rad";
+  if (name == "alpha") return "1/s";
+  if (name == "beta") return "s";
+  return "";
 }
 
 void validateUnknowns(const std::vector<Unknown>& unknowns) {

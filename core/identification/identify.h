@@ -64,6 +64,8 @@ struct ParameterSummary {
 ParameterSummary summarize(const std::vector<double>& values, double reference);
 
 double parameterValue(const SubstructureParameters& p, const std::string& name);
+// The SI unit of an unknown: "N m/rad" (support_kr), "1/s" (alpha), "s" (beta); "" else.
+const char* unknownUnit(const std::string& name);
 
 // The parameters of a GA individual: genes in [0, 1] mapped linearly onto each unknown's
 // bounds (GenerationReport::best and ::limits are in these units), the rest from `start`.
