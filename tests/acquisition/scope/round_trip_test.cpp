@@ -25,25 +25,28 @@ acq::ScopeRecord makeRecord(std::size_t channels, std::size_t n = 500) {
   return r;
 }
 
+// Whether `b` holds `a`'s channels, interval, start time and values (to `relTol`
+// relative; 0: bit for bit), with the first difference as the failure message.
 // `timeBase`: the layout stores the start time (OWON stores only the interval).
-void expectSame(const acq::ScopeRecord& a, const acq::ScopeRecord& b, double relTol, bool timeBase = true) {
-  ASSERT_EQ(a.channels.size(), b.channels.size());
-  ASSERT_EQ(a.samples(), b.samples());
-  EXPECT_NEAR(b.sampleInterval, a.sampleInterval, 1e-12 * a.sampleInterval);
-  if (timeBase) {
-    EXPECT_NEAR(b.startTime, a.startTime, 1e-12);
-  }
+::testing::AssertionResult sameRecord(const acq::ScopeRecord& a, const acq::ScopeRecord& b, double relTol, bool timeBase = true) {
+  if (a.channels.size() != b.channels.size())
+    return ::testing::AssertionFailure() << b.channels.size() << " channels, expected " << a.channels.size();
+  if (a.samples() != b.samples()) return ::testing::AssertionFailure() << b.samples() << " samples, expected " << a.samples();
+  if (!(std::abs(b.sampleInterval - a.sampleInterval) <= 1e-12 * a.sampleInterval))
+    return ::testing::AssertionFailure() << "sample interval " << b.sampleInterval << ", expected " << a.sampleInterval;
+  if (timeBase && !(std::abs(b.startTime - a.startTime) <= 1e-12))
+    return ::testing::AssertionFailure() << "start time " << b.startTime << ", expected " << a.startTime;
   for (std::size_t k = 0; k < a.channels.size(); ++k) {
     // LeCroy names its single trace "Ampl" whatever the input channel was.
-    if (b.format != ScopeFormat::LeCroy) {
-      EXPECT_EQ(b.channels[k].name, a.channels[k].name);
-    }
+    if (b.format != ScopeFormat::LeCroy && b.channels[k].name != a.channels[k].name)
+      return ::testing::AssertionFailure() << "channel " << k << " named " << b.channels[k].name << ", expected " << a.channels[k].name;
     for (std::size_t i = 0; i < a.samples(); ++i) {
       const double x = a.channels[k].values[i], y = b.channels[k].values[i];
-      if (relTol == 0) ASSERT_EQ(x, y) << k << " " << i;
-      else ASSERT_LE(std::abs(x - y), relTol * std::abs(x)) << k << " " << i;
+      if (relTol == 0 ? x != y : !(std::abs(x - y) <= relTol * std::abs(x)))
+        return ::testing::AssertionFailure() << "channel " << k << " sample " << i << ": " << y << ", expected " << x;
     }
   }
+  return ::testing::AssertionSuccess();
 }
 }  // namespace
 
@@ -62,7 +65,7 @@ TEST(ScopeRoundTrip, EveryLayoutReimportsTheWrittenValues) {
     const std::string text = acq::writeScopeCsv(a, c.f);
     const acq::ScopeRecord b = acq::importScopeCsvText(text, c.name);
     EXPECT_EQ(b.format, c.f);
-    expectSame(a, b, 0.0);
+    EXPECT_TRUE(sameRecord(a, b, 0.0));
   }
 }
 
@@ -72,13 +75,13 @@ TEST(ScopeRoundTrip, ScaledUnitsDecimalCommaAndCrlf) {
   o.millivolts = true;
   o.decimalComma = true;
   o.crlf = true;
-  expectSame(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::PicoScope, o), "p.csv"), 1e-15);
-  expectSame(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::Plain, o), "q.csv"), 1e-15);
+  EXPECT_TRUE(sameRecord(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::PicoScope, o), "p.csv"), 1e-15));
+  EXPECT_TRUE(sameRecord(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::Plain, o), "q.csv"), 1e-15));
   o = {};
   o.delimiter = '\t';
-  expectSame(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::Plain, o), "t.csv"), 0.0);
+  EXPECT_TRUE(sameRecord(a, acq::importScopeCsvText(acq::writeScopeCsv(a, ScopeFormat::Plain, o), "t.csv"), 0.0));
   const acq::ScopeRecord one = makeRecord(1);
-  expectSame(one, acq::importScopeCsvText(acq::writeScopeCsv(one, ScopeFormat::Owon), "w.csv"), 1e-15, false);
+  EXPECT_TRUE(sameRecord(one, acq::importScopeCsvText(acq::writeScopeCsv(one, ScopeFormat::Owon), "w.csv"), 1e-15, false));
 }
 
 TEST(ScopeRoundTrip, PrintedPrecisionIsWhatComesBack) {
