@@ -198,6 +198,7 @@ PoleResidueTransfer ReducedSubstructure::poleResidue(const SubstructureParameter
   t.lambda = m.lambda;
   t.damping = (p.alpha + p.beta * m.lambda.array()).matrix();
   t.alpha = p.alpha;
+  t.beta = p.beta;
   const Eigen::MatrixXd a = outR_ * m.phi;                          // outputs x modes
   const Eigen::MatrixXd b = m.phi.transpose() * (Mcb_ * psi + MrjCb_);  // modes x 3
   const Eigen::Index no = a.rows(), nm = a.cols();
@@ -209,77 +210,162 @@ PoleResidueTransfer ReducedSubstructure::poleResidue(const SubstructureParameter
 
 namespace {
 
-// T on n lines for ne = outputs * 3 entries: the modal factors h_q(w_k) of all modes
-// accumulated into G_e(w_k) = sum_q R_eq h_q(w_k), then T = D + (w^2 - i w alpha) G.
-// Blocks of 4 lines with NE accumulators each stay in registers over the mode loop; the
-// division and the multiply-adds are the whole cost. Cloned for AVX2+FMA where the CPU
-// has it; the default clone is plain SSE2.
+// The modes far above the lines, q >= s, enter as one power series instead of a division
+// per mode and line. With u = w^2 - i w alpha and den = 1 + i w beta,
+//   1 / (lambda_q - w^2 + i w c_q) = 1 / (lambda_q den - u) = sum_n inv v^n / lambda_q^(n+1),
+// inv = 1 / den, v = u inv, |v| <= w sqrt(w^2 + alpha^2) < lambda_q. Scaled by L = lambda_s,
+//   sum_{q>=s} R_q h_q = sum_n (inv (v / L)^n) Mom_n,  Mom_n = sum_{q>=s} R_q (L / lambda_q)^n / lambda_q,
+// so every factor is O(1). Truncated after N terms, the relative error of each mode's term
+// is at most rho^N (1 + rho) / (1 - rho), rho = max_w |v| / L (tested against the modal sum).
+struct HighModeSeries {
+  Eigen::Index exact = 0;  // modes 0..exact-1 divided exactly on every line
+  int terms = 0;           // N (0: no series)
+  double scale = 1.0;      // L
+  const double* moments = nullptr;  // N x NE, term-major
+};
+
+constexpr double kSeriesTolerance = 1e-13;
+constexpr int kMaxSeriesTerms = 16;
+
+// The split minimises the per-line work: an exact mode costs a division (~4 multiply-add
+// slots at AVX2's vdivpd throughput) and NE multiply-adds, a series term NE + 1.
+// `storage` holds the moments (reused: no allocation per evaluation once it has grown).
+HighModeSeries highModeSeries(const PoleResidueTransfer& t, double wMax, std::vector<double>& storage) {
+  const Eigen::Index nm = t.lambda.size(), ne = t.residues.rows();
+  const double vMax = wMax * std::sqrt(wMax * wMax + t.alpha * t.alpha);
+  HighModeSeries best;
+  best.exact = nm;
+  double bestCost = static_cast<double>(nm * (ne + 4));
+  for (Eigen::Index s = 0; s < nm; ++s) {
+    const double rho = vMax / t.lambda[s];
+    if (!(rho < 0.5)) continue;
+    const int terms = static_cast<int>(std::ceil(std::log(kSeriesTolerance * (1.0 - rho) / (1.0 + rho)) / std::log(rho)));
+    if (terms > kMaxSeriesTerms) continue;
+    const double cost = static_cast<double>(s * (ne + 4) + terms * (ne + 1));
+    if (cost < bestCost) bestCost = cost, best.exact = s, best.terms = std::max(terms, 1);
+  }
+  if (best.terms == 0) return best;
+  best.scale = t.lambda[best.exact];
+  storage.assign(static_cast<size_t>(best.terms * ne), 0.0);
+  for (Eigen::Index q = best.exact; q < nm; ++q) {
+    const double ratio = best.scale / t.lambda[q];
+    double f = 1.0 / t.lambda[q];
+    for (int n = 0; n < best.terms; ++n, f *= ratio)
+      for (Eigen::Index e = 0; e < ne; ++e) storage[static_cast<size_t>(n * ne + e)] += t.residues(e, q) * f;
+  }
+  best.moments = storage.data();
+  return best;
+}
+
+// T on n lines for ne = outputs * 3 entries: the modal factors h_q(w_k) of the exact modes
+// and the series of the high ones accumulated into G_e(w_k) = sum_q R_eq h_q(w_k), then
+// T = D + (w^2 - i w alpha) G. Blocks of 4 lines with NE accumulators each stay in
+// registers over the mode loop; the division and the multiply-adds are the whole cost.
+// Cloned for AVX2+FMA where the CPU has it; the default clone is plain SSE2.
+struct LineInputs {
+  const double *lambda, *damping, *residues, *direct;
+  Eigen::Index exact;
+  double alpha, beta;
+  const HighModeSeries* series;
+};
+
 template <int NE>
-__attribute__((always_inline)) inline void transferBlock(const double* lambda, const double* damping, const double* residues,
-                                                         Eigen::Index nm, const double* direct, double alpha, const double* w,
-                                                         Eigen::Index stride, double* re, double* im) {
+__attribute__((always_inline)) inline void transferBlock(const LineInputs& in, const double* w, Eigen::Index stride, double* re,
+                                                         double* im) {
   double ar[NE][4] = {}, ai[NE][4] = {};
-  for (Eigen::Index q = 0; q < nm; ++q) {
+  for (Eigen::Index q = 0; q < in.exact; ++q) {
     double zr[4], zi[4];
     for (int k = 0; k < 4; ++k) {
-      const double a = lambda[q] - w[k] * w[k], b = w[k] * damping[q], d = 1.0 / (a * a + b * b);
+      const double a = in.lambda[q] - w[k] * w[k], b = w[k] * in.damping[q], d = 1.0 / (a * a + b * b);
       zr[k] = a * d;
       zi[k] = -b * d;
     }
     for (int e = 0; e < NE; ++e) {
-      const double r = residues[q * NE + e];
+      const double r = in.residues[q * NE + e];
       for (int k = 0; k < 4; ++k) {
         ar[e][k] += r * zr[k];
         ai[e][k] += r * zi[k];
       }
     }
   }
+  const HighModeSeries& s = *in.series;
+  if (s.terms > 0) {
+    double pr[4], pi[4], vr[4], vi[4];
+    for (int k = 0; k < 4; ++k) {
+      const double b = w[k] * in.beta, d = 1.0 / (1.0 + b * b);  // inv = (1 - i b) d
+      const double ur = w[k] * w[k] / s.scale, ui = -w[k] * in.alpha / s.scale;
+      pr[k] = d;
+      pi[k] = -b * d;
+      vr[k] = (ur + ui * b) * d;  // (u / L) inv
+      vi[k] = (ui - ur * b) * d;
+    }
+    for (int n = 0; n < s.terms; ++n) {
+      const double* mom = s.moments + n * NE;
+      for (int e = 0; e < NE; ++e)
+        for (int k = 0; k < 4; ++k) {
+          ar[e][k] += mom[e] * pr[k];
+          ai[e][k] += mom[e] * pi[k];
+        }
+      for (int k = 0; k < 4; ++k) {
+        const double r = pr[k] * vr[k] - pi[k] * vi[k];
+        pi[k] = pr[k] * vi[k] + pi[k] * vr[k];
+        pr[k] = r;
+      }
+    }
+  }
   for (int e = 0; e < NE; ++e)
     for (int k = 0; k < 4; ++k) {  // (w^2 - i w alpha)(ar + i ai) + D
-      const double w2 = w[k] * w[k], wa = w[k] * alpha;
-      re[e * stride + k] = direct[e] + w2 * ar[e][k] + wa * ai[e][k];
+      const double w2 = w[k] * w[k], wa = w[k] * in.alpha;
+      re[e * stride + k] = in.direct[e] + w2 * ar[e][k] + wa * ai[e][k];
       im[e * stride + k] = w2 * ai[e][k] - wa * ar[e][k];
     }
 }
 
 template <int NE>
 __attribute__((target_clones("arch=x86-64-v3", "default")))
-void transferBlocks(const double* lambda, const double* damping, const double* residues, Eigen::Index nm, const double* direct,
-                    double alpha, const double* w, Eigen::Index blocks, Eigen::Index stride, double* re, double* im) {
-  for (Eigen::Index b = 0; b < blocks; ++b)
-    transferBlock<NE>(lambda, damping, residues, nm, direct, alpha, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+void transferBlocks(const LineInputs& in, const double* w, Eigen::Index blocks, Eigen::Index stride, double* re, double* im) {
+  for (Eigen::Index b = 0; b < blocks; ++b) transferBlock<NE>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
 }
 
 // Any entry count, one line at a time (the tail of the grid and unusual output counts).
-void transferLine(const double* lambda, const double* damping, const double* residues, Eigen::Index nm, Eigen::Index ne,
-                  const double* direct, double alpha, double w, Eigen::Index stride, double* re, double* im) {
+void transferLine(const LineInputs& in, Eigen::Index ne, double w, Eigen::Index stride, double* re, double* im) {
+  using C = std::complex<double>;
+  const HighModeSeries& s = *in.series;
+  const C inv = 1.0 / C(1.0, w * in.beta), v = C(w * w, -w * in.alpha) / s.scale * inv;
   for (Eigen::Index e = 0; e < ne; ++e) {
-    double gr = 0.0, gi = 0.0;
-    for (Eigen::Index q = 0; q < nm; ++q) {
-      const double a = lambda[q] - w * w, b = w * damping[q], d = 1.0 / (a * a + b * b);
-      gr += residues[q * ne + e] * a * d;
-      gi -= residues[q * ne + e] * b * d;
-    }
-    re[e * stride] = direct[e] + w * w * gr + w * alpha * gi;
-    im[e * stride] = w * w * gi - w * alpha * gr;
+    C g = 0.0;
+    for (Eigen::Index q = 0; q < in.exact; ++q) g += in.residues[q * ne + e] / C(in.lambda[q] - w * w, w * in.damping[q]);
+    C p = inv;
+    for (int n = 0; n < s.terms; ++n, p *= v) g += s.moments[n * ne + e] * p;
+    re[e * stride] = in.direct[e] + w * w * g.real() + w * in.alpha * g.imag();
+    im[e * stride] = w * w * g.imag() - w * in.alpha * g.real();
   }
 }
 
 }  // namespace
 
+TransferSplit transferSplit(const PoleResidueTransfer& t, double maxOmega) {
+  std::vector<double> moments;
+  const HighModeSeries s = highModeSeries(t, maxOmega, moments);
+  return {s.exact, s.terms};
+}
+
 void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega, Eigen::MatrixXd& re, Eigen::MatrixXd& im) {
-  const Eigen::Index nm = t.lambda.size(), ne = t.residues.rows(), L = omega.size();
+  const Eigen::Index ne = t.residues.rows(), L = omega.size();
   re.resize(L, ne);
   im.resize(L, ne);
+  if (L == 0) return;
+  thread_local std::vector<double> moments;
+  const HighModeSeries series = highModeSeries(t, omega.cwiseAbs().maxCoeff(), moments);
   // Column-major residues: column q holds the mode's ne residues contiguously.
-  const double *l = t.lambda.data(), *c = t.damping.data(), *r = t.residues.data(), *d = t.direct.data();
+  const LineInputs in{t.lambda.data(), t.damping.data(), t.residues.data(), t.direct.data(), series.exact, t.alpha, t.beta, &series};
   Eigen::Index done = 0;
   const Eigen::Index blocks = L / 4;
   double *pr = re.data(), *pi = im.data();
-  if (ne == 6) transferBlocks<6>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 3) transferBlocks<3>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 9) transferBlocks<9>(l, c, r, nm, d, t.alpha, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  for (Eigen::Index k = done; k < L; ++k) transferLine(l, c, r, nm, ne, d, t.alpha, omega[k], L, pr + k, pi + k);
+  if (ne == 6) transferBlocks<6>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 3) transferBlocks<3>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 9) transferBlocks<9>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  for (Eigen::Index k = done; k < L; ++k) transferLine(in, ne, omega[k], L, pr + k, pi + k);
 }
 
 Eigen::VectorXd ReducedSubstructure::frequenciesHz(const SubstructureParameters& p) const {

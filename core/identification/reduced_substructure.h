@@ -39,13 +39,22 @@ struct PoleResidueTransfer {
   Eigen::VectorXd lambda;     // lambda_q = omega_q^2 of the fixed-interface modes
   Eigen::VectorXd damping;    // c_q
   Eigen::MatrixXd residues;   // (outputs * 3) x modes, row output * 3 + input
-  double alpha = 0.0;
+  double alpha = 0.0, beta = 0.0;  // c_q = alpha + beta lambda_q
 };
 
 // T on the lines `omega` (rad/s) as real and imaginary parts, lines x (outputs * 3): column
 // output * 3 + input holds that entry on every line (contiguous, for vectorised loops). Allocation-free after the first call per
 // thread and size; compared with ReducedSubstructure::transfer in ident_test.
 void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega, Eigen::MatrixXd& re, Eigen::MatrixXd& im);
+
+// How transferOnLines evaluates lines up to maxOmega: the lowest `exactModes` modes with one
+// complex division per line each, the modes far above maxOmega summed as one power series
+// of `seriesTerms` terms (relative error per mode < 1e-13; 0 terms: every mode exact).
+struct TransferSplit {
+  Eigen::Index exactModes = 0;
+  int seriesTerms = 0;
+};
+TransferSplit transferSplit(const PoleResidueTransfer& t, double maxOmega);
 
 // Interface inputs the records carry, in the order of the interface DOFs' meaning.
 enum class InterfaceSignal { AccelerationX, AccelerationY, AngularAcceleration };

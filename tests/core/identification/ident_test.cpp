@@ -81,6 +81,41 @@ TEST(ReducedSubstructure, PoleResidueFormEqualsTheModalSum) {
     }
 }
 
+TEST(ReducedSubstructure, HighModeSeriesEqualsTheModalSumOnBothDomainsGrids) {
+  // The modes far above the lines enter as one power series (transferSplit): on the
+  // frequency domain's band (200-500 Hz) and the time domain's grid (to 1000 Hz) it must
+  // be in use and agree with the straightforward modal sum to rounding, at the bounds'
+  // extremes of damping where the series converges slowest.
+  const auto& c = lab();
+  const ReducedSubstructure kept(c.model, 0, 0.428, c.internal, 12), all(c.model, 0, 0.428, c.internal, -1);
+  const Eigen::VectorXd band = Eigen::VectorXd::LinSpaced(2458, 2 * M_PI * 200.0, 2 * M_PI * 500.0);
+  const Eigen::VectorXd timeGrid = Eigen::VectorXd::LinSpaced(4096, 2 * M_PI * 1000.0 / 4096, 2 * M_PI * 1000.0);
+  for (const ReducedSubstructure* r : {&kept, &all})
+    for (const Eigen::VectorXd* w : {&band, &timeGrid})
+      for (const SubstructureParameters& p : {SubstructureParameters{275.0, 0.0, 0.0}, SubstructureParameters{1100.0, 20.0, 2e-5}}) {
+        const PoleResidueTransfer pr = r->poleResidue(p);
+        const TransferSplit split = transferSplit(pr, w->maxCoeff());
+        EXPECT_GT(split.seriesTerms, 0);
+        EXPECT_LT(split.exactModes, pr.lambda.size() / 2) << "most modes lie far above the grid";
+        std::vector<Eigen::MatrixXcd> T;
+        r->transfer(p, *w, T);
+        Eigen::MatrixXd re, im;
+        transferOnLines(pr, *w, re, im);
+        double worst = 0.0;
+        for (Eigen::Index k = 0; k < w->size(); ++k)
+          for (Eigen::Index j = 0; j < r->outputCount(); ++j)
+            for (int cc = 0; cc < 3; ++cc) {
+              const std::complex<double> fast(re(k, j * 3 + cc), im(k, j * 3 + cc));
+              worst = std::max(worst, std::abs(fast - T[static_cast<size_t>(k)](j, cc)) / T[static_cast<size_t>(k)].norm());
+            }
+        std::cout << "[transfer] basis " << r->basisSize() << ", to " << w->maxCoeff() / (2 * M_PI) << " Hz, kr " << p.supportKr
+                  << ": " << split.exactModes << " of " << pr.lambda.size() << " modes exact, " << split.seriesTerms
+                  << " series terms, worst relative difference " << worst << "\n";
+        EXPECT_LT(worst, 1e-10) << "kr " << p.supportKr << ", basis " << r->basisSize() << ", exact modes " << split.exactModes
+                                << ", terms " << split.seriesTerms;
+      }
+}
+
 TEST(Objectives, NoiseFreeRecordsFitExactlyAtTheTruth) {
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
