@@ -25,6 +25,28 @@ void checkOptions(const ObjectiveOptions& o, double fs, const std::string& where
                                              std::to_string(fs / 2.0) + " Hz of the records");
 }
 
+// Per line (row of `s`, entries r * 3 + c of a 3 x 3 positive semidefinite Hermitian S):
+// the lower-triangular L with S = L L^H, columns as FrequencyDomainObjective::saaFactor_.
+// A pivot at rounding level (a channel without signal on that line, or one that is a
+// combination of the others) gives a zero column: its Schur complement is zero up to
+// rounding, so L L^H still equals S to rounding.
+Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
+  using C = std::complex<double>;
+  Eigen::MatrixXd f(s.rows(), 9);
+  for (Eigen::Index k = 0; k < s.rows(); ++k) {
+    const double tiny = 1e-14 * (s(k, 0).real() + s(k, 4).real() + s(k, 8).real());
+    auto root = [&](double pivot) { return pivot > tiny ? std::sqrt(pivot) : 0.0; };
+    auto over = [](C a, double d) { return d > 0.0 ? a / d : C(0.0); };
+    const double l00 = root(s(k, 0).real());
+    const C l10 = over(s(k, 3), l00), l20 = over(s(k, 6), l00);
+    const double l11 = root(s(k, 4).real() - std::norm(l10));
+    const C l21 = over(s(k, 7) - l20 * std::conj(l10), l11);
+    const double l22 = root(s(k, 8).real() - std::norm(l20) - std::norm(l21));
+    f.row(k) << l00, l10.real(), l10.imag(), l20.real(), l20.imag(), l11, l21.real(), l21.imag(), l22;
+  }
+  return f;
+}
+
 }  // namespace
 
 void validateRecord(const SubstructureRecord& r, Eigen::Index samples, const std::string& where) {
@@ -187,7 +209,8 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
       for (Eigen::Index r = 0; r < no; ++r) syf_(k - kLo, r) = m(3 + r, nc - 1);
     }
   }
-  saaRe_ = saa.real(), saaIm_ = saa.imag(), syyRe_ = syy.real(), syyIm_ = syy.imag();
+  saaFactor_ = hermitianFactor3(saa);
+  syyRe_ = syy.real(), syyIm_ = syy.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
   Eigen::VectorXd ms(no);
@@ -208,58 +231,97 @@ constexpr Eigen::Index kLineChunk = 128;
 // Everything the eq. 4.1 sum reads, entries contiguous over the L band lines.
 struct CrossTerms {
   const double *tr, *ti;          // transfer, L x (no * 3)
-  const double *saaR, *saaI;      // S_aa, L x 9
+  const double* saaFactor;        // S_aa = L L^H, L x 9
   const double *syyR, *syyI;      // S_yy^meas, L x (no * no)
   const double* weight;           // no x no, column-major
   Eigen::Index no, L;
 };
 
-// Lines k0..k0+n-1: acc[k] += sum over j <= l of w_jl |S^meas_jl - (T S_aa T^H)_jl|; the
-// terms also go to residuals[k * pairs + pair] when given. All inner loops run over lines
-// (vectorised); cloned for AVX2+FMA where the CPU has it.
+// W = T L on lines k0..k0+n-1, wr/wi[(j * 3 + d) * kLineChunk + k], so that
+// T S_aa T^H = W W^H. Inlined into each clone of its callers.
+__attribute__((always_inline)) inline void factorProduct(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr,
+                                                         double* wi) {
+  const Eigen::Index L = t.L;
+  const double* f = t.saaFactor + k0;
+  const double *l00 = f, *l10r = f + L, *l10i = f + 2 * L, *l20r = f + 3 * L, *l20i = f + 4 * L, *l11 = f + 5 * L,
+               *l21r = f + 6 * L, *l21i = f + 7 * L, *l22 = f + 8 * L;
+  for (Eigen::Index j = 0; j < t.no; ++j) {
+    const double *a0r = t.tr + (j * 3) * L + k0, *a0i = t.ti + (j * 3) * L + k0;
+    const double *a1r = a0r + L, *a1i = a0i + L, *a2r = a1r + L, *a2i = a1i + L;
+    double* __restrict w0r = wr + (j * 3) * kLineChunk;
+    double* __restrict w0i = wi + (j * 3) * kLineChunk;
+    double* __restrict w1r = w0r + kLineChunk;
+    double* __restrict w1i = w0i + kLineChunk;
+    double* __restrict w2r = w1r + kLineChunk;
+    double* __restrict w2i = w1i + kLineChunk;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      // W_j0 = T_j0 l00 + T_j1 l10 + T_j2 l20, W_j1 = T_j1 l11 + T_j2 l21, W_j2 = T_j2 l22
+      w0r[k] = a0r[k] * l00[k] + a1r[k] * l10r[k] - a1i[k] * l10i[k] + a2r[k] * l20r[k] - a2i[k] * l20i[k];
+      w0i[k] = a0i[k] * l00[k] + a1r[k] * l10i[k] + a1i[k] * l10r[k] + a2r[k] * l20i[k] + a2i[k] * l20r[k];
+      w1r[k] = a1r[k] * l11[k] + a2r[k] * l21r[k] - a2i[k] * l21i[k];
+      w1i[k] = a1i[k] * l11[k] + a2r[k] * l21i[k] + a2i[k] * l21r[k];
+      w2r[k] = a2r[k] * l22[k];
+      w2i[k] = a2i[k] * l22[k];
+    }
+  }
+}
+
+// Lines k0..k0+n-1: acc[k] += sum over j <= l of w_jl |S^meas_jl - (W W^H)_jl|; the terms
+// also go to residuals[k * pairs + pair] when given. An auto-spectrum is real in both, so
+// its term is an absolute value. All inner loops run over lines (vectorised); cloned for
+// AVX2+FMA where the CPU has it.
 __attribute__((target_clones("arch=x86-64-v3", "default")))
-void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* ur, double* ui, double* acc,
+void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr, double* wi, double* acc,
                         double* residuals) {
   const Eigen::Index L = t.L, no = t.no, pairs = no * (no + 1) / 2;
-  // U_jd = sum_c T_jc S_cd
-  for (Eigen::Index j = 0; j < no; ++j)
-    for (int d = 0; d < 3; ++d) {
-      double* __restrict r = ur + (j * 3 + d) * kLineChunk;
-      double* __restrict i = ui + (j * 3 + d) * kLineChunk;
-      for (Eigen::Index k = 0; k < n; ++k) r[k] = i[k] = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        const double* a = t.tr + (j * 3 + c) * L + k0;
-        const double* b = t.ti + (j * 3 + c) * L + k0;
-        const double* sr = t.saaR + (c * 3 + d) * L + k0;
-        const double* si = t.saaI + (c * 3 + d) * L + k0;
-        for (Eigen::Index k = 0; k < n; ++k) {
-          r[k] += a[k] * sr[k] - b[k] * si[k];
-          i[k] += a[k] * si[k] + b[k] * sr[k];
-        }
-      }
-    }
+  factorProduct(t, k0, n, wr, wi);
   Eigen::Index pair = 0;
   for (Eigen::Index j = 0; j < no; ++j)
     for (Eigen::Index l = j; l < no; ++l, ++pair) {
       const double* mr = t.syyR + (j * no + l) * L + k0;
       const double* mi = t.syyI + (j * no + l) * L + k0;
       const double w = t.weight[l * no + j];
+      const double *ajr = wr + j * 3 * kLineChunk, *aji = wi + j * 3 * kLineChunk;
+      const double *alr = wr + l * 3 * kLineChunk, *ali = wi + l * 3 * kLineChunk;
       double r[kLineChunk];
-      for (Eigen::Index k = 0; k < n; ++k) {
-        double sr = 0.0, si = 0.0;  // S^sim_jl = sum_d U_jd conj(T_ld)
-        for (int d = 0; d < 3; ++d) {
-          const double a = t.tr[(l * 3 + d) * L + k0 + k], b = t.ti[(l * 3 + d) * L + k0 + k];
-          const double u = ur[(j * 3 + d) * kLineChunk + k], v = ui[(j * 3 + d) * kLineChunk + k];
-          sr += u * a + v * b;
-          si += v * a - u * b;
+      if (j == l) {
+        for (Eigen::Index k = 0; k < n; ++k) {
+          double s = 0.0;  // (W W^H)_jj = sum_d |W_jd|^2
+          for (int d = 0; d < 3; ++d) s += ajr[d * kLineChunk + k] * ajr[d * kLineChunk + k] + aji[d * kLineChunk + k] * aji[d * kLineChunk + k];
+          r[k] = std::fabs(mr[k] - s) * w;
+          acc[k] += r[k];
         }
-        const double dr = mr[k] - sr, di = mi[k] - si;
-        r[k] = std::sqrt(dr * dr + di * di) * w;
-        acc[k] += r[k];
+      } else {
+        for (Eigen::Index k = 0; k < n; ++k) {
+          double sr = 0.0, si = 0.0;  // (W W^H)_jl = sum_d W_jd conj(W_ld)
+          for (int d = 0; d < 3; ++d) {
+            const double a = alr[d * kLineChunk + k], b = ali[d * kLineChunk + k];
+            const double u = ajr[d * kLineChunk + k], v = aji[d * kLineChunk + k];
+            sr += u * a + v * b;
+            si += v * a - u * b;
+          }
+          const double dr = mr[k] - sr, di = mi[k] - si;
+          r[k] = std::sqrt(dr * dr + di * di) * w;
+          acc[k] += r[k];
+        }
       }
-      // Apart from the loop above, which a conditional scattered store kept scalar.
+      // Apart from the loops above, which a conditional scattered store kept scalar.
       if (residuals)
         for (Eigen::Index k = 0; k < n; ++k) residuals[(k0 + k) * pairs + pair] = r[k];
+    }
+}
+
+// (W W^H)_jj on lines k0..k0+n-1 into psd (outputs x lines, column-major).
+void autoSpectraChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr, double* wi, Eigen::MatrixXd& psd) {
+  factorProduct(t, k0, n, wr, wi);
+  for (Eigen::Index j = 0; j < t.no; ++j)
+    for (Eigen::Index k = 0; k < n; ++k) {
+      double s = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const Eigen::Index i = (j * 3 + d) * kLineChunk + k;
+        s += wr[i] * wr[i] + wi[i] * wi[i];
+      }
+      psd(j, k0 + k) = s;
     }
 }
 
@@ -287,7 +349,7 @@ double FrequencyDomainObjective::evaluate(const SubstructureParameters& p, Eigen
     return sum;
   }
   if (residuals) residuals->resize(L * no * (no + 1) / 2);
-  const CrossTerms t{Tre.data(), Tim.data(), saaRe_.data(), saaIm_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
+  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
   std::vector<double> u(static_cast<size_t>(2 * no * 3 * kLineChunk)), acc(static_cast<size_t>(kLineChunk), 0.0);
   for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)
     crossResidualChunk(t, k0, std::min(kLineChunk, L - k0), u.data(), u.data() + no * 3 * kLineChunk, acc.data(),
@@ -315,18 +377,12 @@ Eigen::MatrixXd FrequencyDomainObjective::measuredPsd() const {
 Eigen::MatrixXd FrequencyDomainObjective::simulatedPsd(const SubstructureParameters& p) const {
   Eigen::MatrixXd Tre, Tim;
   transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
-  const Eigen::Index no = weight_.rows();
-  Eigen::MatrixXd out(no, omega_.size());
-  for (Eigen::Index k = 0; k < omega_.size(); ++k)
-    for (Eigen::Index j = 0; j < no; ++j) {  // (T S_aa T^H)_jj
-      std::complex<double> s = 0.0;
-      for (int c = 0; c < 3; ++c)
-        for (int d = 0; d < 3; ++d)
-          s += std::complex<double>(Tre(k, j * 3 + c), Tim(k, j * 3 + c)) *
-               std::complex<double>(saaRe_(k, c * 3 + d), saaIm_(k, c * 3 + d)) *
-               std::complex<double>(Tre(k, j * 3 + d), -Tim(k, j * 3 + d));
-      out(j, k) = s.real();
-    }
+  const Eigen::Index no = weight_.rows(), L = omega_.size();
+  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
+  std::vector<double> w(static_cast<size_t>(2 * no * 3 * kLineChunk));
+  Eigen::MatrixXd out(no, L);
+  for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)
+    autoSpectraChunk(t, k0, std::min(kLineChunk, L - k0), w.data(), w.data() + no * 3 * kLineChunk, out);
   return out;
 }
 

@@ -75,10 +75,13 @@ class FrequencyDomainObjective {
   const ReducedSubstructure& model_;
   ObjectiveOptions opt_;
   Eigen::VectorXd omega_, freqHz_;
-  // Band lines x block entries (row-major r * cols + c): interface (3 x 3) and output
-  // (outputs x outputs) cross-PSD, real and imaginary parts apart for the vectorised sum;
-  // with the force (IV form): S_af (3) and S_yf (outputs).
-  Eigen::MatrixXd saaRe_, saaIm_, syyRe_, syyIm_;
+  // Band lines x entries, each entry contiguous over the lines for the vectorised sum.
+  // saaFactor_: S_aa = L L^H per line (L lower triangular; S_aa is a positive semidefinite
+  // average of outer products), so T S_aa T^H = (T L)(T L)^H costs half the multiply-adds.
+  // Columns l00, Re l10, Im l10, Re l20, Im l20, l11, Re l21, Im l21, l22.
+  // syyRe_, syyIm_: the output cross-PSD (row-major r * outputs + c). With the force (IV
+  // form): S_af (3) and S_yf (outputs).
+  Eigen::MatrixXd saaFactor_, syyRe_, syyIm_;
   Eigen::MatrixXcd saf_, syf_;
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
   Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])

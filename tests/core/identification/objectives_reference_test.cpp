@@ -1,0 +1,162 @@
+// Issue 11: the objectives' fast paths (pole-residue transfer with the high-mode series,
+// the Cholesky form of T S_aa T^H, the aligned FFT workspace) against eqs. 3.5 and 4.1
+// written out the straightforward way: the reference modal sum
+// (ReducedSubstructure::transfer), complex matrices per line, plain FFTs.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <numbers>
+
+#include "core/dsp/fft.h"
+#include "core/dsp/parzen.h"
+#include "core/dsp/welch.h"
+#include "core/identification/objectives.h"
+#include "ident_fixture.h"
+
+using namespace spud;
+using namespace spud::ident;
+using spud::test::lab;
+
+namespace {
+
+Eigen::Index nextPow2(Eigen::Index n) {
+  Eigen::Index p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+// Eq. 3.5: both signals cut to the record, band-filtered by zeroing the lines outside the
+// band of the zero-padded FFT, compared after skip_seconds and before the end trim.
+double timeDomainSum(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& o,
+                     const SubstructureParameters& p) {
+  const Eigen::Index n = o.samples, nfft = nextPow2(2 * n), lines = nfft / 2;
+  const double fs = rec.sampleRate, df = fs / static_cast<double>(nfft);
+  const Eigen::Index first = std::llround(o.skipSeconds * fs), last = n - std::llround(o.endTrimSeconds * fs);
+  const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(o.bandLowHz / df)),
+                     kHi = static_cast<Eigen::Index>(std::floor(o.bandHighHz / df));
+  auto filter = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXcd X = dsp::rfft(x.head(n), nfft);
+    for (Eigen::Index k = 0; k < X.size(); ++k)
+      if (k < kLo || k > kHi) X[k] = 0.0;
+    return Eigen::VectorXd(dsp::irfft(X, nfft).head(n));
+  };
+  Eigen::VectorXd omega(lines);
+  for (Eigen::Index k = 1; k <= lines; ++k) omega[k - 1] = 2 * std::numbers::pi * df * static_cast<double>(k);
+  std::vector<Eigen::MatrixXcd> T;
+  model.transfer(p, omega, T);
+  std::vector<Eigen::VectorXcd> X;
+  for (int c = 0; c < 3; ++c) X.push_back(dsp::rfft(rec.interface.row(c).head(n).transpose(), nfft));
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < rec.internal.rows(); ++i) {
+    Eigen::VectorXcd Y = Eigen::VectorXcd::Zero(lines + 1);
+    for (Eigen::Index k = 1; k <= lines; ++k)
+      for (int c = 0; c < 3; ++c) Y[k] += T[static_cast<size_t>(k - 1)](i, c) * X[static_cast<size_t>(c)][k];
+    const Eigen::VectorXd sim = filter(dsp::irfft(Y, nfft)), meas = filter(rec.internal.row(i).transpose());
+    const double ms = meas.segment(first, last - first).squaredNorm() / static_cast<double>(last - first);
+    sum += (meas - sim).segment(first, last - first).squaredNorm() / ms;
+  }
+  return sum;
+}
+
+// Eq. 4.1: Welch cross-spectral matrices of all channels (Hann segments, 50% overlap,
+// zero-padded), Parzen-smoothed entry by entry, S_sim = T S_aa T^H per line.
+double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& o,
+                          const SubstructureParameters& p) {
+  const double fs = rec.sampleRate, df = fs / static_cast<double>(o.nfft);
+  const Eigen::Index n = o.samples, first = std::llround(o.skipSeconds * fs), no = rec.internal.rows(), nc = 3 + no;
+  const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(o.bandLowHz / df)),
+                     kHi = static_cast<Eigen::Index>(std::floor(o.bandHighHz / df));
+  const Eigen::Index a = kLo - o.parzenLines, b = kHi + o.parzenLines, m = b - a + 1;
+  const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, o.segment);
+  std::vector<Eigen::MatrixXcd> S(static_cast<size_t>(m), Eigen::MatrixXcd::Zero(nc, nc));
+  int segments = 0;
+  for (Eigen::Index s = first; s + o.segment <= n; s += o.segment / 2, ++segments) {
+    std::vector<Eigen::VectorXcd> X;
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const Eigen::VectorXd x = c < 3 ? rec.interface.row(c).segment(s, o.segment).transpose()
+                                      : rec.internal.row(c - 3).segment(s, o.segment).transpose();
+      X.push_back(dsp::rfft(x.cwiseProduct(w), o.nfft));
+    }
+    for (Eigen::Index k = 0; k < m; ++k)
+      for (Eigen::Index r = 0; r < nc; ++r)
+        for (Eigen::Index c = 0; c < nc; ++c)
+          S[static_cast<size_t>(k)](r, c) += X[static_cast<size_t>(r)][a + k] * std::conj(X[static_cast<size_t>(c)][a + k]);
+  }
+  const double scale = 2.0 / (fs * w.squaredNorm() * segments);
+  for (Eigen::Index r = 0; r < nc; ++r)
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      Eigen::VectorXcd line(m);
+      for (Eigen::Index k = 0; k < m; ++k) line[k] = S[static_cast<size_t>(k)](r, c);
+      line = dsp::parzenSmooth(line, o.parzenLines) * scale;
+      for (Eigen::Index k = 0; k < m; ++k) S[static_cast<size_t>(k)](r, c) = line[k];
+    }
+  Eigen::VectorXd omega(kHi - kLo + 1);
+  for (Eigen::Index k = kLo; k <= kHi; ++k) omega[k - kLo] = 2 * std::numbers::pi * df * static_cast<double>(k);
+  std::vector<Eigen::MatrixXcd> T;
+  model.transfer(p, omega, T);
+  Eigen::VectorXd ms(no);
+  for (Eigen::Index i = 0; i < no; ++i) ms[i] = rec.internal.row(i).segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
+  double sum = 0.0;
+  for (Eigen::Index k = kLo; k <= kHi; ++k) {
+    const Eigen::MatrixXcd& Sk = S[static_cast<size_t>(k - a)];
+    const Eigen::MatrixXcd& Tk = T[static_cast<size_t>(k - kLo)];
+    const Eigen::MatrixXcd sim = Tk * Sk.topLeftCorner(3, 3) * Tk.adjoint();
+    for (Eigen::Index j = 0; j < no; ++j)
+      for (Eigen::Index l = j; l < no; ++l) sum += std::abs(Sk(3 + j, 3 + l) - sim(j, l)) / std::sqrt(ms[j] * ms[l]);
+  }
+  return sum;
+}
+
+const std::vector<SubstructureParameters>& parameterSets() {
+  // The truth and points across the search bounds (half to double kr, no to high damping).
+  static const std::vector<SubstructureParameters> sets{lab().truth, {275.0, 0.0, 0.0}, {1100.0, 20.0, 2e-5}, {700.0, 5.0, 1e-6}};
+  return sets;
+}
+
+}  // namespace
+
+TEST(ObjectiveReference, TimeDomainFitnessEqualsTheStraightforwardEq35) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = c.record(11, 5.0);
+  const ObjectiveOptions o;
+  const TimeDomainObjective obj(model, rec, o);
+  for (const SubstructureParameters& p : parameterSets()) {
+    const double ref = timeDomainSum(model, rec, o, p), fast = 1.0 / obj.fitness(p) - o.c;
+    std::cout << "[eq 3.5] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref << "\n";
+    EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
+  }
+}
+
+TEST(ObjectiveReference, FrequencyDomainFitnessEqualsTheStraightforwardEq41) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = c.record(11, 5.0);
+  const ObjectiveOptions o;
+  const FrequencyDomainObjective obj(model, rec, o);
+  for (const SubstructureParameters& p : parameterSets()) {
+    const double ref = frequencyDomainSum(model, rec, o, p), fast = 1.0 / obj.fitness(p) - o.c;
+    std::cout << "[eq 4.1] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref << "\n";
+    EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
+    // The residual vector behind the Ceres polish sums to the same.
+    EXPECT_NEAR(obj.residuals(p).sum(), ref, 1e-11 * ref);
+  }
+}
+
+TEST(ObjectiveReference, SimulatedAutoSpectraAreTheDiagonalOfTSaaTH) {
+  // The plotted PSD goes through the same factor: its sum of |measured - simulated| with
+  // the weights equals the diagonal part of the residual vector.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = c.record(12, 5.0);
+  const FrequencyDomainObjective obj(model, rec, ObjectiveOptions{});
+  const SubstructureParameters p{800.0, 2.0, 3e-6};
+  const Eigen::MatrixXd sim = obj.simulatedPsd(p), meas = obj.measuredPsd();
+  const Eigen::VectorXd r = obj.residuals(p);
+  const Eigen::Index no = sim.rows(), pairs = no * (no + 1) / 2, L = sim.cols();
+  ASSERT_EQ(r.size(), L * pairs);
+  for (Eigen::Index j = 0, pair = 0; j < no; pair += no - j, ++j) {
+    const double w = r[pair] / std::abs(meas(j, 0) - sim(j, 0));  // the pair's weight, from line 0
+    for (Eigen::Index k = 0; k < L; k += 97) EXPECT_NEAR(r[k * pairs + pair], w * std::abs(meas(j, k) - sim(j, k)), 1e-9 * r[k * pairs + pair]);
+  }
+}
