@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <numbers>
 
+#include "core/identification/rank_one_eigen.h"
 #include "core/model/damping.h"
 #include "core/util/error.h"
 
@@ -104,6 +105,15 @@ ReducedSubstructure::ReducedSubstructure(const FrameModel& model, int leg, doubl
   const Eigen::MatrixXd Krj = pick(sub.Krj, all, jOrder), Mrj = pick(sub.Mrj, all, jOrder);
   KrjCb_ = V.transpose() * Krj;
   MrjCb_ = V.transpose() * Mrj;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> kr0(Kcb0_, Mcb_);
+  if (kr0.info() != Eigen::Success) throw NumericalError("reduced substructure: the modes without the support spring did not converge");
+  mu0_ = kr0.eigenvalues();
+  Q0_ = kr0.eigenvectors();
+  z0_ = Q0_.transpose() * pivot_;
+  // The secular equation needs distinct kr = 0 eigenvalues; a rig with a repeated one
+  // (not seen in a plane frame) keeps the dense solver.
+  for (Eigen::Index i = 1; i < mu0_.size(); ++i)
+    if (!(mu0_[i] > mu0_[i - 1])) secular_ = false;
   const Eigen::MatrixXd S = outputSelectors(model, outputs);
   outR_.resize(S.rows(), V.cols());
   outJ_.resize(S.rows(), 3);
@@ -122,26 +132,29 @@ double ReducedSubstructure::effectivePivotStiffness(double kr) const {
   return kr * *supportJoint_ / (kr + *supportJoint_);
 }
 
-namespace {
-struct ModalSet {
-  Eigen::VectorXd lambda;
-  Eigen::MatrixXd phi;
-};
-ModalSet reducedModes(const Eigen::MatrixXd& Kcb0, const Eigen::MatrixXd& Mcb, const Eigen::VectorXd& pivot, double keff) {
+ReducedSubstructure::ModalSet ReducedSubstructure::modes(double keff) const {
   if (!(keff > 0.0) || !std::isfinite(keff)) throw NumericalError("support kr must be positive and finite, got " + std::to_string(keff));
-  Eigen::MatrixXd K = Kcb0 + keff * pivot * pivot.transpose();
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, Mcb);
+  if (!secular_) return modesByDenseSolver(keff);
+  // In the kr = 0 modes Q (Q^T M Q = I), K(kr) becomes diag(mu) + kr z z^T: a secular
+  // equation per mode instead of a dense generalised eigenproblem.
+  const RankOneEigen r = rankOneUpdateEigen(mu0_, z0_, keff);
+  if (!(r.values[0] > 0.0)) throw NumericalError("reduced substructure eigenproblem failed for kr = " + std::to_string(keff));
+  return {r.values, Q0_ * r.vectors};
+}
+
+ReducedSubstructure::ModalSet ReducedSubstructure::modesByDenseSolver(double keff) const {
+  const Eigen::MatrixXd K = Kcb0_ + keff * pivot_ * pivot_.transpose();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, Mcb_);
   if (es.info() != Eigen::Success || es.eigenvalues()[0] <= 0.0)
     throw NumericalError("reduced substructure eigenproblem failed for kr = " + std::to_string(keff));
   return {es.eigenvalues(), es.eigenvectors()};
 }
-}  // namespace
 
 void ReducedSubstructure::transfer(const SubstructureParameters& p, const Eigen::VectorXd& omega,
                                    std::vector<Eigen::MatrixXcd>& out) const {
   using C = std::complex<double>;
   if (!(p.alpha >= 0.0) || !(p.beta >= 0.0)) throw NumericalError("Rayleigh alpha and beta must be >= 0");
-  const ModalSet m = reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr));
+  const ModalSet m = modes(effectivePivotStiffness(p.supportKr));
   const Eigen::MatrixXd A = outR_ * m.phi;                   // outputs x modes
   const Eigen::MatrixXd BK = m.phi.transpose() * KrjCb_;     // modes x 3
   const Eigen::MatrixXd BM = m.phi.transpose() * MrjCb_;
@@ -189,7 +202,7 @@ void ReducedSubstructure::transfer(const SubstructureParameters& p, const Eigen:
 
 PoleResidueTransfer ReducedSubstructure::poleResidue(const SubstructureParameters& p) const {
   if (!(p.alpha >= 0.0) || !(p.beta >= 0.0)) throw NumericalError("Rayleigh alpha and beta must be >= 0");
-  const ModalSet m = reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr));
+  const ModalSet m = modes(effectivePivotStiffness(p.supportKr));
   // Psi = -K_red^-1 K_rj from the mass-normalised modes: K_red^-1 = phi Lambda^-1 phi^T.
   const Eigen::MatrixXd psi = -m.phi * (m.lambda.cwiseInverse().asDiagonal() * (m.phi.transpose() * KrjCb_));
   PoleResidueTransfer t;
@@ -269,56 +282,63 @@ struct LineInputs {
   const HighModeSeries* series;
 };
 
+// Four lines as one vector (GCC vector extension): AVX2 registers in the x86-64-v3 clone,
+// pairs of SSE2 registers in the default one. Written out because the auto-vectoriser
+// left this kernel scalar once the series loop joined the mode loop.
+// (Loads and stores by memcpy: the arrays need no 32-byte alignment; no helper returns a
+// vector, which would change the default clone's ABI.)
+typedef double Lanes __attribute__((vector_size(32)));
+
 template <int NE>
-__attribute__((always_inline)) inline void transferBlock(const LineInputs& in, const double* w, Eigen::Index stride, double* re,
+__attribute__((always_inline)) inline void transferBlock(const LineInputs& in, const double* wp, Eigen::Index stride, double* re,
                                                          double* im) {
-  double ar[NE][4] = {}, ai[NE][4] = {};
+  Lanes w;
+  __builtin_memcpy(&w, wp, sizeof w);
+  const Lanes w2 = w * w, one = w2 * 0.0 + 1.0;
+  Lanes ar[NE], ai[NE];
+  for (int e = 0; e < NE; ++e) ar[e] = ai[e] = w * 0.0;
   for (Eigen::Index q = 0; q < in.exact; ++q) {
-    double zr[4], zi[4];
-    for (int k = 0; k < 4; ++k) {
-      const double a = in.lambda[q] - w[k] * w[k], b = w[k] * in.damping[q], d = 1.0 / (a * a + b * b);
-      zr[k] = a * d;
-      zi[k] = -b * d;
-    }
+    const Lanes a = in.lambda[q] - w2, b = w * in.damping[q], d = one / (a * a + b * b);
+    const Lanes zr = a * d, zi = -b * d;
     for (int e = 0; e < NE; ++e) {
       const double r = in.residues[q * NE + e];
-      for (int k = 0; k < 4; ++k) {
-        ar[e][k] += r * zr[k];
-        ai[e][k] += r * zi[k];
-      }
+      ar[e] += r * zr;
+      ai[e] += r * zi;
     }
   }
   const HighModeSeries& s = *in.series;
   if (s.terms > 0) {
-    double pr[4], pi[4], vr[4], vi[4];
-    for (int k = 0; k < 4; ++k) {
-      const double b = w[k] * in.beta, d = 1.0 / (1.0 + b * b);  // inv = (1 - i b) d
-      const double ur = w[k] * w[k] / s.scale, ui = -w[k] * in.alpha / s.scale;
-      pr[k] = d;
-      pi[k] = -b * d;
-      vr[k] = (ur + ui * b) * d;  // (u / L) inv
-      vi[k] = (ui - ur * b) * d;
-    }
-    for (int n = 0; n < s.terms; ++n) {
-      const double* mom = s.moments + n * NE;
-      for (int e = 0; e < NE; ++e)
-        for (int k = 0; k < 4; ++k) {
-          ar[e][k] += mom[e] * pr[k];
-          ai[e][k] += mom[e] * pi[k];
-        }
-      for (int k = 0; k < 4; ++k) {
-        const double r = pr[k] * vr[k] - pi[k] * vi[k];
-        pi[k] = pr[k] * vi[k] + pi[k] * vr[k];
-        pr[k] = r;
+    const Lanes b = w * in.beta, d = one / (one + b * b);  // inv = (1 - i b) d
+    const Lanes ur = w2 / s.scale, ui = -w * (in.alpha / s.scale);
+    const Lanes vr = (ur + ui * b) * d, vi = (ui - ur * b) * d;  // (u / L) inv
+    // Even and odd powers as two chains stepping by v^2: half the latency of one chain.
+    const Lanes v2r = vr * vr - vi * vi, v2i = 2.0 * vr * vi;
+    Lanes er = d, ei = -b * d;                               // inv v^n, n even
+    Lanes orr = er * vr - ei * vi, oi = er * vi + ei * vr;  // n odd
+    for (int n = 0; n < s.terms; n += 2) {
+      const double* even = s.moments + n * NE;
+      for (int e = 0; e < NE; ++e) {
+        ar[e] += even[e] * er;
+        ai[e] += even[e] * ei;
       }
+      if (n + 1 < s.terms)
+        for (int e = 0; e < NE; ++e) {
+          ar[e] += even[NE + e] * orr;
+          ai[e] += even[NE + e] * oi;
+        }
+      const Lanes r1 = er * v2r - ei * v2i, r2 = orr * v2r - oi * v2i;
+      ei = er * v2i + ei * v2r;
+      oi = orr * v2i + oi * v2r;
+      er = r1;
+      orr = r2;
     }
   }
-  for (int e = 0; e < NE; ++e)
-    for (int k = 0; k < 4; ++k) {  // (w^2 - i w alpha)(ar + i ai) + D
-      const double w2 = w[k] * w[k], wa = w[k] * in.alpha;
-      re[e * stride + k] = in.direct[e] + w2 * ar[e][k] + wa * ai[e][k];
-      im[e * stride + k] = w2 * ai[e][k] - wa * ar[e][k];
-    }
+  const Lanes wa = w * in.alpha;
+  for (int e = 0; e < NE; ++e) {  // (w^2 - i w alpha)(ar + i ai) + D
+    const Lanes r = in.direct[e] + w2 * ar[e] + wa * ai[e], i = w2 * ai[e] - wa * ar[e];
+    __builtin_memcpy(re + e * stride, &r, sizeof r);
+    __builtin_memcpy(im + e * stride, &i, sizeof i);
+  }
 }
 
 template <int NE>
@@ -369,7 +389,7 @@ void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega,
 }
 
 Eigen::VectorXd ReducedSubstructure::frequenciesHz(const SubstructureParameters& p) const {
-  return reducedModes(Kcb0_, Mcb_, pivot_, effectivePivotStiffness(p.supportKr)).lambda.cwiseSqrt() / (2 * std::numbers::pi);
+  return modes(effectivePivotStiffness(p.supportKr)).lambda.cwiseSqrt() / (2 * std::numbers::pi);
 }
 
 }  // namespace spud::ident

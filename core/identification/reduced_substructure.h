@@ -83,6 +83,16 @@ class ReducedSubstructure {
   // Fixed-interface natural frequencies (Hz) for a parameter set (the in-band modes).
   Eigen::VectorXd frequenciesHz(const SubstructureParameters& p) const;
 
+  // Mass-normalised modes of the reduced substructure for an effective pivot stiffness:
+  // modes() by the rank-one secular equation (what the objectives use), modesByDenseSolver()
+  // by Eigen's generalised eigensolver (the reference it is tested against).
+  struct ModalSet {
+    Eigen::VectorXd lambda;  // omega^2, ascending
+    Eigen::MatrixXd phi;     // basis x modes
+  };
+  ModalSet modes(double effectivePivotStiffness) const;
+  ModalSet modesByDenseSolver(double effectivePivotStiffness) const;
+
   // Interface DOF order used by transfer(): u, v, theta of the interface node.
   const std::vector<std::string>& interfaceNames() const { return interfaceNames_; }
 
@@ -91,6 +101,9 @@ class ReducedSubstructure {
   Eigen::VectorXd pivot_;           // V^T e: the pivot rotation in the reduced basis
   Eigen::MatrixXd KrjCb_, MrjCb_;   // V^T K_rj, V^T M_rj with the interface columns ordered u, v, theta
   Eigen::MatrixXd outR_, outJ_;     // S_r V (outputs x basis), S_j (outputs x 3)
+  Eigen::VectorXd mu0_, z0_;        // modes at kr = 0: eigenvalues, and the pivot in their coordinates
+  Eigen::MatrixXd Q0_;              // their M-orthonormal shapes
+  bool secular_ = true;             // modes() by the secular equation (distinct mu0_)
   std::optional<double> supportJoint_;
   std::vector<std::string> interfaceNames_;
 };

@@ -81,6 +81,31 @@ TEST(ReducedSubstructure, PoleResidueFormEqualsTheModalSum) {
     }
 }
 
+TEST(ReducedSubstructure, SecularModesEqualTheDenseGeneralisedSolver) {
+  // modes() (rank-one update of the kr = 0 modes) against Eigen's generalised solver on
+  // K_red(kr), M_red, across and beyond the search bounds; the shapes compared as
+  // sign-free projectors phi_q phi_q^T.
+  const auto& c = lab();
+  for (int kept : {12, -1}) {
+    const ReducedSubstructure r(c.model, 0, 0.428, c.internal, kept);
+    for (double kr : {1.0, 275.0, 550.0, 1100.0, 1e6}) {
+      const auto fast = r.modes(kr), ref = r.modesByDenseSolver(kr);
+      ASSERT_EQ(fast.lambda.size(), ref.lambda.size());
+      const Eigen::Index n = ref.lambda.size();
+      // Both solvers are backward stable: errors of rounding times the largest eigenvalue
+      // (the static shapes' ~1e13 here, so ~1e-3 absolute). The modes the objectives divide
+      // exactly (the lowest few) then agree to 1e-9 of themselves (measured: <= 3e-10).
+      for (Eigen::Index q = 0; q < std::min<Eigen::Index>(4, n); ++q)
+        EXPECT_NEAR(fast.lambda[q], ref.lambda[q], 1e-9 * ref.lambda[q]) << "kr " << kr << " mode " << q;
+      EXPECT_LT((fast.lambda - ref.lambda).cwiseAbs().maxCoeff(), 1e-12 * ref.lambda.maxCoeff());
+      for (Eigen::Index q = 0; q < std::min<Eigen::Index>(12, n); ++q) {
+        const Eigen::MatrixXd pf = fast.phi.col(q) * fast.phi.col(q).transpose(), pr = ref.phi.col(q) * ref.phi.col(q).transpose();
+        EXPECT_LT((pf - pr).norm(), 1e-8 * pr.norm()) << "kr " << kr << " mode " << q << " basis " << n;
+      }
+    }
+  }
+}
+
 TEST(ReducedSubstructure, HighModeSeriesEqualsTheModalSumOnBothDomainsGrids) {
   // The modes far above the lines enter as one power series (transferSplit): on the
   // frequency domain's band (200-500 Hz) and the time domain's grid (to 1000 Hz) it must
