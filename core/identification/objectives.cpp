@@ -47,6 +47,24 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
   return f;
 }
 
+// Y_k = sum_c T_c(w_k) X_c(w_k) on n lines, written interleaved (re, im) into the FFT
+// workspace. T's three columns of one output and X's three are each `stride` apart.
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void outputSpectrum(const double* tr, const double* ti, Eigen::Index stride, const double* xr, const double* xi, double* y,
+                    Eigen::Index n) {
+#pragma GCC ivdep
+  for (Eigen::Index k = 0; k < n; ++k) {
+    double yr = 0.0, yi = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double a = tr[c * stride + k], b = ti[c * stride + k], u = xr[c * n + k], v = xi[c * n + k];
+      yr += a * u - b * v;
+      yi += a * v + b * u;
+    }
+    y[2 * k] = yr;
+    y[2 * k + 1] = yi;
+  }
+}
+
 }  // namespace
 
 void validateRecord(const SubstructureRecord& r, Eigen::Index samples, const std::string& where) {
@@ -83,8 +101,13 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   // in one signal only, which biased support_kr by ~1%.
   const Eigen::Index lines = nfft_ / 2;
   omega_ = Eigen::VectorXd::LinSpaced(lines, df, lines * df) * (2 * std::numbers::pi);
-  inputSpectrum_.resize(3, omega_.size());
-  for (int c = 0; c < 3; ++c) inputSpectrum_.row(c) = dsp::rfft(rec.interface.row(c).head(n).transpose(), nfft_).segment(1, lines).transpose();
+  inputRe_.resize(lines, 3);
+  inputIm_.resize(lines, 3);
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::VectorXcd X = dsp::rfft(rec.interface.row(c).head(n).transpose(), nfft_).segment(1, lines);
+    inputRe_.col(c) = X.real();
+    inputIm_.col(c) = X.imag();
+  }
   samples_ = n;
   measured_.resize(rec.internal.rows(), last_ - first_);
   scale_.resize(rec.internal.rows());
@@ -119,16 +142,8 @@ Eigen::MatrixXd TimeDomainObjective::simulated(const SubstructureParameters& p) 
   Eigen::MatrixXd out(measured_.rows(), measured_.cols());
   for (Eigen::Index i = 0; i < out.rows(); ++i) {
     Y[0] = 0.0;
-    for (Eigen::Index k = 0; k < omega_.size(); ++k) {
-      double yr = 0.0, yi = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        const double tr = Tre(k, i * 3 + c), ti = Tim(k, i * 3 + c);
-        const double xr = inputSpectrum_(c, k).real(), xi = inputSpectrum_(c, k).imag();
-        yr += tr * xr - ti * xi;
-        yi += tr * xi + ti * xr;
-      }
-      Y[1 + k] = {yr, yi};
-    }
+    outputSpectrum(Tre.col(i * 3).data(), Tim.col(i * 3).data(), Tre.rows(), inputRe_.data(), inputIm_.data(),
+                   reinterpret_cast<double*>(Y.data() + 1), omega_.size());
     ws.backward();
     y.tail(nfft_ - samples_).setZero();
     ws.forward();
@@ -254,6 +269,9 @@ __attribute__((always_inline)) inline void factorProduct(const CrossTerms& t, Ei
     double* __restrict w1i = w0i + kLineChunk;
     double* __restrict w2r = w1r + kLineChunk;
     double* __restrict w2i = w1i + kLineChunk;
+    // (ivdep: the 21 arrays defeat GCC's runtime alias checks, which left this loop scalar;
+    // the outputs are the chunk's own buffers, disjoint from every input.)
+#pragma GCC ivdep
     for (Eigen::Index k = 0; k < n; ++k) {
       // W_j0 = T_j0 l00 + T_j1 l10 + T_j2 l20, W_j1 = T_j1 l11 + T_j2 l21, W_j2 = T_j2 l22
       w0r[k] = a0r[k] * l00[k] + a1r[k] * l10r[k] - a1i[k] * l10i[k] + a2r[k] * l20r[k] - a2i[k] * l20i[k];

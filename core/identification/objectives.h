@@ -49,7 +49,7 @@ class TimeDomainObjective {
   ObjectiveOptions opt_;
   Eigen::Index nfft_ = 0, first_ = 0, last_ = 0, kLo_ = 0, kHi_ = 0, samples_ = 0;
   Eigen::VectorXd omega_;           // lines 1..nfft/2, rad/s
-  Eigen::MatrixXcd inputSpectrum_;  // 3 x lines
+  Eigen::MatrixXd inputRe_, inputIm_;  // interface spectra, lines x 3
   Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
   Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
 };
