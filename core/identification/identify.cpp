@@ -1,5 +1,7 @@
 #include "core/identification/identify.h"
 
+#include <algorithm>
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -106,7 +108,16 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
     return tObj ? tObj->fitness(p) : fObj->fitness(p);
   };
   Limits unit{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)};
-  const GaResult ga = ssrmSearch(fitness, unit, opt.ga, progress);
+  std::vector<Eigen::VectorXd> seeds;
+  for (const SubstructureParameters& p : opt.startFrom) {
+    Eigen::VectorXd g(d);
+    for (Eigen::Index i = 0; i < d; ++i) {
+      const Unknown& k = unk[static_cast<size_t>(i)];
+      g[i] = std::clamp((parameterValue(p, k.name) - k.min) / (k.max - k.min), 0.0, 1.0);
+    }
+    seeds.push_back(g);
+  }
+  const GaResult ga = ssrmSearch(fitness, unit, opt.ga, progress, seeds);
   RecordIdentification out;
   out.label = rec.label;
   out.evaluations = ga.evaluations;
@@ -232,6 +243,18 @@ ParameterSummary summarize(const std::vector<double>& v, double ref) {
     s.errorOfMeanPct = std::abs(s.mean - ref) / std::abs(ref) * 100.0;
   }
   return s;
+}
+
+DamageSummary damageIndex(const std::vector<double>& damaged, double undamaged) {
+  if (!(undamaged > 0.0) || !std::isfinite(undamaged))
+    throw InputError("damage", "the undamaged value must be positive, got " + std::to_string(undamaged));
+  DamageSummary d;
+  d.undamaged = undamaged;
+  for (double k : damaged) d.perRecord.push_back((k - undamaged) / undamaged);
+  const ParameterSummary s = summarize(d.perRecord, 0.0);
+  d.mean = s.mean;
+  d.std = s.std;
+  return d;
 }
 
 }  // namespace spud::ident

@@ -25,6 +25,11 @@ struct IdentifyOptions {
   ObjectiveOptions objective;
   bool polish = true;
   int polishIterations = 50;  // Levenberg-Marquardt iterations of the polish
+  // Earlier results that start the search (thesis sections 3.4, 4.4: the damaged state is
+  // identified starting from the undamaged identification). Each becomes an individual of
+  // species 1 and of half of species 4 in every iGAMAS run; values outside the search
+  // bounds are clipped onto them.
+  std::vector<SubstructureParameters> startFrom;
 };
 
 struct RecordIdentification {
@@ -62,6 +67,16 @@ struct ParameterSummary {
   double errorOfMeanPct = 0.0;  // |mean K - K_ref| / K_ref
 };
 ParameterSummary summarize(const std::vector<double>& values, double reference);
+
+// Damage (eq. 3.7): D_i = (K_d,i - K_u) / K_u for each damaged-state value K_d,i against the
+// undamaged K_u, with their mean and sample standard deviation (negative: a loss of
+// stiffness). Throws InputError when K_u is not positive.
+struct DamageSummary {
+  double undamaged = 0.0;
+  std::vector<double> perRecord;
+  double mean = 0.0, std = 0.0;
+};
+DamageSummary damageIndex(const std::vector<double>& damaged, double undamaged);
 
 double parameterValue(const SubstructureParameters& p, const std::string& name);
 // The SI unit of an unknown: "N m/rad" (support_kr), "1/s" (alpha), "s" (beta); "" else.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -27,6 +28,32 @@ namespace fs = std::filesystem;
 
 json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
+}
+
+// The mean identified parameters of an earlier `identify --json` document.
+ident::SubstructureParameters undamagedMean(const std::string& file) {
+  const std::string expected = "expected the --json output of an earlier `spudlab-cli identify` of the undamaged state";
+  json u;
+  try {
+    u = json::parse(readFile(file));
+  } catch (const json::exception& e) {
+    throw InputError(file, std::string("not valid JSON (") + e.what() + "); " + expected);
+  }
+  if (!u.is_object() || !u.contains("records") || !u["records"].is_array() || u["records"].empty())
+    throw InputError(file, "no identified records; " + expected);
+  std::map<std::string, double> sum;
+  for (size_t i = 0; i < u["records"].size(); ++i)
+    for (const char* name : {"support_kr", "alpha", "beta"}) {
+      const json& r = u["records"][i];
+      if (!r.is_object() || !r.contains("parameters") || !r["parameters"].is_object() || !r["parameters"].contains(name) ||
+          !r["parameters"][name].is_number())
+        throw InputError(file + " records[" + std::to_string(i) + "].parameters." + name, "expected a number; " + expected);
+      sum[name] += r["parameters"][name].get<double>();
+    }
+  const double n = static_cast<double>(u["records"].size());
+  const ident::SubstructureParameters p{sum["support_kr"] / n, sum["alpha"] / n, sum["beta"] / n};
+  if (!(p.supportKr > 0.0)) throw InputError(file, "the undamaged support_kr must be positive, got " + std::to_string(p.supportKr));
+  return p;
 }
 
 int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
@@ -75,7 +102,17 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   // again resumes with the next one. The file is only reused when it was made from the
   // same session.json bytes with the same settings: anything else is refused, never mixed.
   const std::optional<std::string> checkpoint = args.option("checkpoint");
+  // Damage detection (--undamaged FILE, the --json output of an identification of the
+  // undamaged state): the search starts from its mean parameters (thesis sections 3.4,
+  // 4.4), and each record's support_kr is compared with its mean by eq. 3.7.
+  const std::optional<std::string> undamagedFile = args.option("undamaged");
+  ident::SubstructureParameters undamaged;
+  if (undamagedFile) {
+    undamaged = undamagedMean(*undamagedFile);
+    opt.startFrom = {undamaged};
+  }
   const json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
+                      {"undamaged", undamagedFile ? json(contentHashHex(readFile(*undamagedFile))) : json()},
                       {"domain", domain},
                       {"optimizer", optimizer},
                       {"seed", opt.ga.seed},
@@ -155,6 +192,15 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                                           {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
            {"warnings", warnings}};
   if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};
+  std::optional<ident::DamageSummary> damage;
+  if (undamagedFile) {
+    damage = ident::damageIndex(krs, undamaged.supportKr);
+    json perRecord = json::object();
+    for (size_t i = 0; i < records.size(); ++i) perRecord[records[i]["label"].get<std::string>()] = damage->perRecord[i];
+    doc["damage"] = {{"file", *undamagedFile},
+                     {"undamaged", paramsJson(undamaged)},
+                     {"support_kr", {{"per_record", perRecord}, {"mean", damage->mean}, {"std", damage->std}}}};
+  }
   doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.flag("json")) {
     out << doc.dump(2) << "\n";
@@ -166,14 +212,18 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
         << r["std_errors"].value("support_kr", 0.0) << ")\n";
   out << "  mean " << sum.mean << ", static reference " << sum.reference << ", mean error " << sum.meanErrorPct
       << "%, error of the mean " << sum.errorOfMeanPct << "%\n";
+  if (damage)
+    out << "  damage (eq. 3.7) against the undamaged " << undamaged.supportKr << " N m/rad: mean " << 100 * damage->mean
+        << "%, std " << 100 * damage->std << "% over the records\n";
   return 0;
 }
 
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--instrument force] [--checkpoint FILE] [--progress] [--json]",
-     {"json", "progress"}, {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "checkpoint"},
+     "[--runs N] [--generations N] [--instrument force] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
+     {"json", "progress"},
+     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "checkpoint", "undamaged"},
      &runIdentify});
 
 }  // namespace
