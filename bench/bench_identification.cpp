@@ -48,14 +48,16 @@ void BM_ReducedTransfer200to500(benchmark::State& state) {
 }
 BENCHMARK(BM_ReducedTransfer200to500)->Unit(benchmark::kMicrosecond);
 
-// The per-evaluation part: the 16 x 16 eigenproblem, static shapes and residues.
+// The per-evaluation part: the 16 x 16 eigenproblem (the rank-one secular equation),
+// static shapes and residues.
 void BM_PoleResidue(benchmark::State& state) {
   const Setup& s = setup();
   for (auto _ : state) benchmark::DoNotOptimize(s.reduced.poleResidue(s.p).residues.data());
 }
 BENCHMARK(BM_PoleResidue)->Unit(benchmark::kMicrosecond);
 
-// The per-line part of the pole-residue form on the same 2458 lines as BM_ReducedTransfer200to500.
+// The per-line part of the pole-residue form on the same 2458 lines as BM_ReducedTransfer200to500:
+// the lowest modes divided exactly, the rest as one power series (counters exact, terms).
 void BM_TransferOnLines200to500(benchmark::State& state) {
   const Setup& s = setup();
   const double df = 2000.0 / 16384.0;
@@ -67,7 +69,10 @@ void BM_TransferOnLines200to500(benchmark::State& state) {
     transferOnLines(t, w, re, im);
     benchmark::DoNotOptimize(re.data());
   }
+  const TransferSplit split = transferSplit(t, w.maxCoeff());
   state.counters["modes"] = static_cast<double>(t.lambda.size());
+  state.counters["exact"] = static_cast<double>(split.exactModes);
+  state.counters["terms"] = static_cast<double>(split.seriesTerms);
 }
 BENCHMARK(BM_TransferOnLines200to500)->Unit(benchmark::kMicrosecond);
 
