@@ -8,6 +8,15 @@
 #include "core/dsp/welch.h"
 #include "core/util/error.h"
 
+// "These loop iterations are independent" (GCC's ivdep), for loops over many arrays whose
+// runtime alias checks GCC's vectoriser gives up on. Clang does its own checks (and its
+// assume_safety hint only warns in the instrumented fuzz build), so it gets none.
+#if defined(__clang__)
+#define SPUD_IVDEP
+#else
+#define SPUD_IVDEP _Pragma("GCC ivdep")
+#endif
+
 namespace spud::ident {
 namespace {
 
@@ -52,7 +61,7 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 void outputSpectrum(const double* tr, const double* ti, Eigen::Index stride, const double* xr, const double* xi, double* y,
                     Eigen::Index n) {
-#pragma GCC ivdep
+  SPUD_IVDEP
   for (Eigen::Index k = 0; k < n; ++k) {
     double yr = 0.0, yi = 0.0;
     for (int c = 0; c < 3; ++c) {
@@ -269,9 +278,9 @@ __attribute__((always_inline)) inline void factorProduct(const CrossTerms& t, Ei
     double* __restrict w1i = w0i + kLineChunk;
     double* __restrict w2r = w1r + kLineChunk;
     double* __restrict w2i = w1i + kLineChunk;
-    // (ivdep: the 21 arrays defeat GCC's runtime alias checks, which left this loop scalar;
+    // (SPUD_IVDEP: the 21 arrays defeat GCC's runtime alias checks, which left this loop scalar;
     // the outputs are the chunk's own buffers, disjoint from every input.)
-#pragma GCC ivdep
+    SPUD_IVDEP
     for (Eigen::Index k = 0; k < n; ++k) {
       // W_j0 = T_j0 l00 + T_j1 l10 + T_j2 l20, W_j1 = T_j1 l11 + T_j2 l21, W_j2 = T_j2 l22
       w0r[k] = a0r[k] * l00[k] + a1r[k] * l10r[k] - a1i[k] * l10i[k] + a2r[k] * l20r[k] - a2i[k] * l20i[k];

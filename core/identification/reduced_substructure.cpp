@@ -342,10 +342,26 @@ __attribute__((always_inline)) inline void transferBlock(const LineInputs& in, c
 }
 
 template <int NE>
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-void transferBlocks(const LineInputs& in, const double* w, Eigen::Index blocks, Eigen::Index stride, double* re, double* im) {
+__attribute__((always_inline)) inline void transferBlocks(const LineInputs& in, const double* w, Eigen::Index blocks,
+                                                          Eigen::Index stride, double* re, double* im) {
   for (Eigen::Index b = 0; b < blocks; ++b) transferBlock<NE>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
 }
+
+// The cloned entry points, one per entry count (clang cannot clone a function template).
+#define SPUD_TRANSFER_CLONES "arch=x86-64-v3", "default"
+__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks3(const LineInputs& in, const double* w, Eigen::Index blocks,
+                                                                           Eigen::Index stride, double* re, double* im) {
+  transferBlocks<3>(in, w, blocks, stride, re, im);
+}
+__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks6(const LineInputs& in, const double* w, Eigen::Index blocks,
+                                                                           Eigen::Index stride, double* re, double* im) {
+  transferBlocks<6>(in, w, blocks, stride, re, im);
+}
+__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks9(const LineInputs& in, const double* w, Eigen::Index blocks,
+                                                                           Eigen::Index stride, double* re, double* im) {
+  transferBlocks<9>(in, w, blocks, stride, re, im);
+}
+#undef SPUD_TRANSFER_CLONES
 
 // Any entry count, one line at a time (the tail of the grid and unusual output counts).
 void transferLine(const LineInputs& in, Eigen::Index ne, double w, Eigen::Index stride, double* re, double* im) {
@@ -382,9 +398,9 @@ void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega,
   Eigen::Index done = 0;
   const Eigen::Index blocks = L / 4;
   double *pr = re.data(), *pi = im.data();
-  if (ne == 6) transferBlocks<6>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 3) transferBlocks<3>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 9) transferBlocks<9>(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 6) transferBlocks6(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 3) transferBlocks3(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  if (ne == 9) transferBlocks9(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
   for (Eigen::Index k = done; k < L; ++k) transferLine(in, ne, omega[k], L, pr + k, pi + k);
 }
 

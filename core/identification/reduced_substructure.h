@@ -37,7 +37,7 @@ struct SubstructureParameters {
 struct PoleResidueTransfer {
   Eigen::VectorXd direct;     // D, entry output * 3 + input (interface u, v, theta)
   Eigen::VectorXd lambda;     // lambda_q = omega_q^2 of the fixed-interface modes
-  Eigen::VectorXd damping;    // c_q
+  Eigen::VectorXd damping;    // c_q = alpha + beta lambda_q (transferOnLines' series relies on this form)
   Eigen::MatrixXd residues;   // (outputs * 3) x modes, row output * 3 + input
   double alpha = 0.0, beta = 0.0;  // c_q = alpha + beta lambda_q
 };
