@@ -57,7 +57,7 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
 }
 
 // Y_k = sum_c T_c(w_k) X_c(w_k) on n lines, written interleaved (re, im) into the FFT
-// workspace. T's three columns of one output and X's three are each `stride` apart.
+// workspace. T's three columns of one output lie `stride` apart, X's three `n` apart.
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 void outputSpectrum(const double* tr, const double* ti, Eigen::Index stride, const double* xr, const double* xi, double* y,
                     Eigen::Index n) {

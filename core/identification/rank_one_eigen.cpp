@@ -90,7 +90,6 @@ RankOneEigen rankOneUpdateEigen(const Eigen::VectorXd& dIn, const Eigen::VectorX
   const double zNorm = zIn.norm(), scale = std::max(dIn.cwiseAbs().maxCoeff(), k * zNorm * zNorm);
   const double tol = 8.0 * kEps * scale;
   std::vector<Eigen::Index> live;
-  std::vector<std::pair<double, Eigen::Index>> order;  // (eigenvalue, column) for sorting
   for (Eigen::Index j = 0; j < n; ++j) {
     if (k * std::abs(zIn[j]) * zNorm <= tol) {
       out.values[j] = dIn[j];

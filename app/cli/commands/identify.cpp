@@ -3,9 +3,9 @@
 // the time or the frequency domain (issue 6).
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <optional>
-#include <iostream>
 #include <set>
 #include <sstream>
 #include <thread>
