@@ -13,17 +13,26 @@ using spud::ident::rankOneUpdateEigen;
 
 namespace {
 
-void expectEigenpairs(const Eigen::VectorXd& d, const Eigen::VectorXd& z, double k) {
+// Backward-stable accuracy, as any dense solver: eigenvalues to eps |A| of the dense
+// solver's, residual |A V - V Lambda| and orthogonality to rounding, values ascending.
+::testing::AssertionResult areEigenpairs(const Eigen::VectorXd& d, const Eigen::VectorXd& z, double k) {
   const Eigen::MatrixXd A = Eigen::MatrixXd(d.asDiagonal()) + k * z * z.transpose();
   const auto r = rankOneUpdateEigen(d, z, k);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ref(A);
   const double norm = A.norm();
   const Eigen::Index n = d.size();
-  // Backward-stable accuracy: errors of eps |A|, as any dense solver.
-  EXPECT_LT((r.values - ref.eigenvalues()).cwiseAbs().maxCoeff(), 1e-14 * norm);
-  EXPECT_LT((A * r.vectors - r.vectors * r.values.asDiagonal()).norm(), 1e-13 * norm);
-  EXPECT_LT((r.vectors.transpose() * r.vectors - Eigen::MatrixXd::Identity(n, n)).norm(), 1e-13 * static_cast<double>(n));
-  for (Eigen::Index i = 1; i < n; ++i) EXPECT_LE(r.values[i - 1], r.values[i]);
+  const double valueError = (r.values - ref.eigenvalues()).cwiseAbs().maxCoeff();
+  const double residual = (A * r.vectors - r.vectors * r.values.asDiagonal()).norm();
+  const double orthogonality = (r.vectors.transpose() * r.vectors - Eigen::MatrixXd::Identity(n, n)).norm();
+  auto fail = [&](const char* what, double got, double limit) {
+    return ::testing::AssertionFailure() << what << " " << got << " above " << limit << " (n " << n << ", k " << k << ")";
+  };
+  if (!(valueError < 1e-14 * norm)) return fail("eigenvalue error", valueError, 1e-14 * norm);
+  if (!(residual < 1e-13 * norm)) return fail("residual", residual, 1e-13 * norm);
+  if (!(orthogonality < 1e-13 * static_cast<double>(n))) return fail("orthogonality error", orthogonality, 1e-13 * static_cast<double>(n));
+  for (Eigen::Index i = 1; i < n; ++i)
+    if (r.values[i - 1] > r.values[i]) return ::testing::AssertionFailure() << "eigenvalues not ascending at " << i;
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace
@@ -36,7 +45,7 @@ TEST(RankOneEigen, RandomProblemsMatchTheDenseSolver) {
     double at = 0.0;
     for (int j = 0; j < n; ++j) d[j] = (at += 0.01 + std::abs(u(rng)));
     for (int j = 0; j < n; ++j) z[j] = u(rng);
-    for (double k : {1e-6, 0.3, 1.0, 1e4}) expectEigenpairs(d, z, k);
+    for (double k : {1e-6, 0.3, 1.0, 1e4}) EXPECT_TRUE(areEigenpairs(d, z, k));
   }
 }
 
@@ -50,7 +59,7 @@ TEST(RankOneEigen, GradedLikeTheRigsModes) {
   for (int j = 0; j < n; ++j) d[j] = std::pow(2 * M_PI * 100.0 * (j + 1) * (j + 1), 2);
   for (int j = 0; j < n; ++j) z[j] = (j % 2 ? -1.0 : 1.0) * 30.0 / (j + 1);
   for (double k : {1e3, 1e5, 1e7, 1e9}) {
-    expectEigenpairs(d, z, k);
+    EXPECT_TRUE(areEigenpairs(d, z, k));
     const auto r = rankOneUpdateEigen(d, z, k);
     const Eigen::MatrixXd A = Eigen::MatrixXd(d.asDiagonal()) + k * z * z.transpose();
     // Rayleigh quotient of each vector: relative accuracy of the lowest eigenvalue.
@@ -63,7 +72,7 @@ TEST(RankOneEigen, ComponentsAtRoundingLevelDeflate) {
   Eigen::VectorXd d(5), z(5);
   d << 1.0, 2.0, 3.0, 4.0, 5.0;
   z << 0.5, 0.0, -0.7, 1e-30, 0.2;
-  expectEigenpairs(d, z, 2.0);
+  EXPECT_TRUE(areEigenpairs(d, z, 2.0));
   const auto r = rankOneUpdateEigen(d, z, 2.0);
   // d_2 = 2 and d_4 = 4 stay eigenvalues with their unit vectors.
   int found = 0;
