@@ -277,7 +277,6 @@ HighModeSeries highModeSeries(const PoleResidueTransfer& t, double wMax, std::ve
 // Cloned for AVX2+FMA where the CPU has it; the default clone is plain SSE2.
 struct LineInputs {
   const double *lambda, *damping, *residues, *direct;
-  Eigen::Index exact;
   double alpha, beta;
   const HighModeSeries* series;
 };
@@ -297,7 +296,7 @@ __attribute__((always_inline)) inline void transferBlock(const LineInputs& in, c
   const Lanes w2 = w * w, one = w2 * 0.0 + 1.0;
   Lanes ar[NE], ai[NE];
   for (int e = 0; e < NE; ++e) ar[e] = ai[e] = w * 0.0;
-  for (Eigen::Index q = 0; q < in.exact; ++q) {
+  for (Eigen::Index q = 0; q < in.series->exact; ++q) {
     const Lanes a = in.lambda[q] - w2, b = w * in.damping[q], d = one / (a * a + b * b);
     const Lanes zr = a * d, zi = -b * d;
     for (int e = 0; e < NE; ++e) {
@@ -341,27 +340,19 @@ __attribute__((always_inline)) inline void transferBlock(const LineInputs& in, c
   }
 }
 
-template <int NE>
-__attribute__((always_inline)) inline void transferBlocks(const LineInputs& in, const double* w, Eigen::Index blocks,
-                                                          Eigen::Index stride, double* re, double* im) {
-  for (Eigen::Index b = 0; b < blocks; ++b) transferBlock<NE>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+// All blocks of a grid for the entry counts with a fixed-size kernel (3, 6, 9); returns
+// false for any other count. One cloned entry point (clang cannot clone a template).
+__attribute__((target_clones("arch=x86-64-v3", "default"))) bool transferBlocks(const LineInputs& in, Eigen::Index ne,
+                                                                              const double* w, Eigen::Index blocks,
+                                                                              Eigen::Index stride, double* re, double* im) {
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    if (ne == 6) transferBlock<6>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+    else if (ne == 3) transferBlock<3>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+    else if (ne == 9) transferBlock<9>(in, w + 4 * b, stride, re + 4 * b, im + 4 * b);
+    else return false;
+  }
+  return true;
 }
-
-// The cloned entry points, one per entry count (clang cannot clone a function template).
-#define SPUD_TRANSFER_CLONES "arch=x86-64-v3", "default"
-__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks3(const LineInputs& in, const double* w, Eigen::Index blocks,
-                                                                           Eigen::Index stride, double* re, double* im) {
-  transferBlocks<3>(in, w, blocks, stride, re, im);
-}
-__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks6(const LineInputs& in, const double* w, Eigen::Index blocks,
-                                                                           Eigen::Index stride, double* re, double* im) {
-  transferBlocks<6>(in, w, blocks, stride, re, im);
-}
-__attribute__((target_clones(SPUD_TRANSFER_CLONES))) void transferBlocks9(const LineInputs& in, const double* w, Eigen::Index blocks,
-                                                                           Eigen::Index stride, double* re, double* im) {
-  transferBlocks<9>(in, w, blocks, stride, re, im);
-}
-#undef SPUD_TRANSFER_CLONES
 
 // Any entry count, one line at a time (the tail of the grid and unusual output counts).
 void transferLine(const LineInputs& in, Eigen::Index ne, double w, Eigen::Index stride, double* re, double* im) {
@@ -370,7 +361,7 @@ void transferLine(const LineInputs& in, Eigen::Index ne, double w, Eigen::Index 
   const C inv = 1.0 / C(1.0, w * in.beta), v = C(w * w, -w * in.alpha) / s.scale * inv;
   for (Eigen::Index e = 0; e < ne; ++e) {
     C g = 0.0;
-    for (Eigen::Index q = 0; q < in.exact; ++q) g += in.residues[q * ne + e] / C(in.lambda[q] - w * w, w * in.damping[q]);
+    for (Eigen::Index q = 0; q < in.series->exact; ++q) g += in.residues[q * ne + e] / C(in.lambda[q] - w * w, w * in.damping[q]);
     C p = inv;
     for (int n = 0; n < s.terms; ++n, p *= v) g += s.moments[n * ne + e] * p;
     re[e * stride] = in.direct[e] + w * w * g.real() + w * in.alpha * g.imag();
@@ -394,13 +385,10 @@ void transferOnLines(const PoleResidueTransfer& t, const Eigen::VectorXd& omega,
   thread_local std::vector<double> moments;
   const HighModeSeries series = highModeSeries(t, omega.cwiseAbs().maxCoeff(), moments);
   // Column-major residues: column q holds the mode's ne residues contiguously.
-  const LineInputs in{t.lambda.data(), t.damping.data(), t.residues.data(), t.direct.data(), series.exact, t.alpha, t.beta, &series};
-  Eigen::Index done = 0;
+  const LineInputs in{t.lambda.data(), t.damping.data(), t.residues.data(), t.direct.data(), t.alpha, t.beta, &series};
   const Eigen::Index blocks = L / 4;
   double *pr = re.data(), *pi = im.data();
-  if (ne == 6) transferBlocks6(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 3) transferBlocks3(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
-  if (ne == 9) transferBlocks9(in, omega.data(), blocks, L, pr, pi), done = 4 * blocks;
+  const Eigen::Index done = transferBlocks(in, ne, omega.data(), blocks, L, pr, pi) ? 4 * blocks : 0;
   for (Eigen::Index k = done; k < L; ++k) transferLine(in, ne, omega[k], L, pr + k, pi + k);
 }
 
