@@ -30,12 +30,13 @@ json paramsJson(const ident::SubstructureParameters& p) {
   return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
 }
 
-// The mean identified parameters of an earlier `identify --json` document.
-ident::SubstructureParameters undamagedMean(const std::string& file) {
+// The mean identified parameters of an earlier `identify --json` document, `text`, read
+// from `file`.
+ident::SubstructureParameters undamagedMean(const std::string& file, const std::string& text) {
   const std::string expected = "expected the --json output of an earlier `spudlab-cli identify` of the undamaged state";
   json u;
   try {
-    u = json::parse(readFile(file));
+    u = json::parse(text);
   } catch (const json::exception& e) {
     throw InputError(file, std::string("not valid JSON (") + e.what() + "); " + expected);
   }
@@ -107,12 +108,15 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   // 4.4), and each record's support_kr is compared with its mean by eq. 3.7.
   const std::optional<std::string> undamagedFile = args.option("undamaged");
   ident::SubstructureParameters undamaged;
+  json undamagedHash;  // in the checkpoint settings
   if (undamagedFile) {
-    undamaged = undamagedMean(*undamagedFile);
+    const std::string text = readFile(*undamagedFile);
+    undamaged = undamagedMean(*undamagedFile, text);
+    undamagedHash = contentHashHex(text);
     opt.startFrom = {undamaged};
   }
   const json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
-                      {"undamaged", undamagedFile ? json(contentHashHex(readFile(*undamagedFile))) : json()},
+                      {"undamaged", undamagedHash},
                       {"domain", domain},
                       {"optimizer", optimizer},
                       {"seed", opt.ga.seed},
