@@ -108,12 +108,13 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
     return tObj ? tObj->fitness(p) : fObj->fitness(p);
   };
   Limits unit{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)};
+  // Earlier results as genes; the GA clips them into each run's limits.
   std::vector<Eigen::VectorXd> seeds;
   for (const SubstructureParameters& p : opt.startFrom) {
     Eigen::VectorXd g(d);
     for (Eigen::Index i = 0; i < d; ++i) {
       const Unknown& k = unk[static_cast<size_t>(i)];
-      g[i] = std::clamp((parameterValue(p, k.name) - k.min) / (k.max - k.min), 0.0, 1.0);
+      g[i] = (parameterValue(p, k.name) - k.min) / (k.max - k.min);
     }
     seeds.push_back(g);
   }
