@@ -32,20 +32,53 @@ Eigen::VectorXd residualsOf(const TimeDomainObjective* t, const FrequencyDomainO
   return t ? t->residuals(p) : f->residuals(p);
 }
 
-struct ResidualFunctor {
-  const TimeDomainObjective* t;
-  const FrequencyDomainObjective* f;
-  SubstructureParameters start;
-  std::vector<Unknown> unk;
-  bool operator()(double const* const* params, double* out) const {
+// d r / d u by differences of `h` in gene units that stay inside [0, 1]: central inside,
+// one-sided within h of a bound. The model refuses a negative damping, so a difference
+// that steps past alpha = 0 or beta = 0 cannot be evaluated; Ceres's own numeric
+// differentiation does not respect the bounds and failed at every optimum with alpha near
+// zero ("Residual and Jacobian evaluation failed").
+template <class Residuals>
+Eigen::MatrixXd boundedJacobian(const Residuals& residuals, const Eigen::VectorXd& u, Eigen::Index rows, double h) {
+  Eigen::MatrixXd J(rows, u.size());
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    Eigen::VectorXd up = u, dn = u;
+    up[i] = std::min(1.0, u[i] + h);
+    dn[i] = std::max(0.0, u[i] - h);
+    J.col(i) = (residuals(up) - residuals(dn)) / (up[i] - dn[i]);
+  }
+  return J;
+}
+
+// The residuals behind the fitness as a Ceres cost over the genes, with boundedJacobian.
+class BoundedResidualCost : public ceres::CostFunction {
+ public:
+  BoundedResidualCost(const TimeDomainObjective* t, const FrequencyDomainObjective* f, const SubstructureParameters& start,
+                      const std::vector<Unknown>& unk, int residualCount)
+      : t_(t), f_(f), start_(start), unk_(unk) {
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(unk.size()));
+    set_num_residuals(residualCount);
+  }
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    const Eigen::Index d = static_cast<Eigen::Index>(unk_.size()), m = num_residuals();
+    const Eigen::Map<const Eigen::VectorXd> u(params[0], d);
+    auto at = [&](const Eigen::VectorXd& g) { return residualsOf(t_, f_, fromGenes(g.data(), start_, unk_)); };
     try {
-      const Eigen::VectorXd r = residualsOf(t, f, fromGenes(params[0], start, unk));
-      Eigen::Map<Eigen::VectorXd>(out, r.size()) = r;
+      Eigen::Map<Eigen::VectorXd>(residuals, m) = at(u);
+      if (jacobians && jacobians[0])
+        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], m, d) =
+            boundedJacobian(at, u, m, kPolishStep);
       return true;
     } catch (const NumericalError&) {
       return false;  // Ceres steps back from a non-physical point
     }
   }
+
+ private:
+  static constexpr double kPolishStep = 1e-6;  // gene units: 1e-6 of each unknown's search range
+  const TimeDomainObjective* t_;
+  const FrequencyDomainObjective* f_;
+  SubstructureParameters start_;
+  std::vector<Unknown> unk_;
 };
 
 // "support_kr = 550 N m/rad, alpha = 0.5 1/s, beta = 2e-06 s": the values a message names.
@@ -142,10 +175,7 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   // Local refinement and standard errors.
   if (opt.polish && !ga.cancelled) {
     const Eigen::Index m = residualsOf(tObj.get(), fObj.get(), fromGenes(u.data(), start, unk)).size();
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<ResidualFunctor, ceres::CENTRAL>(
-        new ResidualFunctor{tObj.get(), fObj.get(), start, unk});
-    cost->AddParameterBlock(static_cast<int>(d));
-    cost->SetNumResiduals(static_cast<int>(m));
+    auto* cost = new BoundedResidualCost(tObj.get(), fObj.get(), start, unk, static_cast<int>(m));
     ceres::Problem problem;
     problem.AddResidualBlock(cost, nullptr, u.data());
     for (int i = 0; i < d; ++i) {
@@ -184,16 +214,9 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   const Eigen::VectorXd r0 = residualsOf(tObj.get(), fObj.get(), out.parameters);
   if (!r0.allFinite())
     throw NumericalError(rec.label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
-  Eigen::MatrixXd J(r0.size(), d);
-  for (Eigen::Index i = 0; i < d; ++i) {
-    const double h = 1e-4;
-    Eigen::VectorXd up = u, dn = u;
-    up[i] = std::min(1.0, u[i] + h);
-    dn[i] = std::max(0.0, u[i] - h);
-    J.col(i) = (residualsOf(tObj.get(), fObj.get(), fromGenes(up.data(), start, unk)) -
-                residualsOf(tObj.get(), fObj.get(), fromGenes(dn.data(), start, unk))) /
-               (up[i] - dn[i]);
-  }
+  const Eigen::MatrixXd J = boundedJacobian(
+      [&](const Eigen::VectorXd& g) { return residualsOf(tObj.get(), fObj.get(), fromGenes(g.data(), start, unk)); }, u, r0.size(),
+      1e-4);
   const double band = opt.objective.bandHighHz - opt.objective.bandLowHz;
   const double independent = tObj ? static_cast<double>(r0.size()) * band / (rec.sampleRate / 2.0)
                                   : static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines);

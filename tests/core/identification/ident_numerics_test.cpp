@@ -79,4 +79,31 @@ TEST(IdentificationNumerics, ALocalRefinementThatDoesNotConvergeIsReportedAndThe
   EXPECT_FALSE(mentions(full.warnings, "did not converge")) << joined(full.warnings);
 }
 
+TEST(IdentificationNumerics, TheRefinementConvergesWhenDampingEndsOnItsZeroBound) {
+  // A record of an undamped-by-alpha rig: the optimum's alpha lies on its bound 0, where a
+  // difference stepping outside would ask the model for a negative damping, which it
+  // refuses. The local refinement must still converge, and must not move alpha below 0.
+  const auto& c = lab();
+  RigSpec rig = c.session.rig;
+  rig.damping.alpha = 0.0;
+  const FrameModel m = buildFrameModel(rig, c.stations);
+  SyntheticRecordOptions so;
+  so.seed = 5;
+  const SubstructureRecord rec = synthesizeRecord(m, structuralMatrices(m), 0, 0.428, c.internal, so);
+  const ReducedSubstructure model(m, 0, 0.428, c.internal);
+  const std::vector<Unknown> unk = {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}, {"beta", 0.0, 2e-5}};
+  IdentifyOptions o = quick();
+  o.domain = Domain::Time;
+  o.ga.generations = 1;
+  // The search starts from the truth, so the refinement starts on the bound itself (a
+  // converged search ends within ~1e-9 of it on the virtual lab's records).
+  const SubstructureParameters truth{c.truth.supportKr, 0.0, rig.damping.beta};
+  o.startFrom = {truth};
+  const RecordIdentification r = identifyRecord(model, rec, truth, unk, o);
+  EXPECT_TRUE(r.polished) << r.polishMessage << "\n" << joined(r.warnings);
+  EXPECT_GE(r.parameters.alpha, 0.0);
+  EXPECT_LT(r.parameters.alpha, 0.01);
+  EXPECT_NEAR(r.parameters.supportKr, truth.supportKr, 0.005 * truth.supportKr);
+}
+
 }  // namespace
