@@ -34,9 +34,9 @@ Eigen::VectorXd residualsOf(const TimeDomainObjective* t, const FrequencyDomainO
 
 // d r / d u by differences of `h` in gene units that stay inside [0, 1]: central inside,
 // one-sided within h of a bound. The model refuses a negative damping, so a difference
-// that steps past alpha = 0 or beta = 0 cannot be evaluated; Ceres's own numeric
-// differentiation does not respect the bounds and failed at every optimum with alpha near
-// zero ("Residual and Jacobian evaluation failed").
+// that steps past alpha = 0 or beta = 0 cannot be evaluated. Ceres's own numeric
+// differentiation steps at least sqrt(eps) and ignores the bounds: at every optimum with
+// alpha that close to 0 the refinement failed ("Residual and Jacobian evaluation failed").
 template <class Residuals>
 Eigen::MatrixXd boundedJacobian(const Residuals& residuals, const Eigen::VectorXd& u, Eigen::Index rows, double h) {
   Eigen::MatrixXd J(rows, u.size());

@@ -95,8 +95,8 @@ TEST(IdentificationNumerics, TheRefinementConvergesWhenDampingEndsOnItsZeroBound
   IdentifyOptions o = quick();
   o.domain = Domain::Time;
   o.ga.generations = 1;
-  // The search starts from the truth, so the refinement starts on the bound itself (a
-  // converged search ends within ~1e-9 of it on the virtual lab's records).
+  // The search starts from the truth, so the refinement starts on the bound itself (on the
+  // virtual lab's quantised records converged searches ended 1e-10 to 3e-7 1/s from it).
   const SubstructureParameters truth{c.truth.supportKr, 0.0, rig.damping.beta};
   o.startFrom = {truth};
   const RecordIdentification r = identifyRecord(model, rec, truth, unk, o);
