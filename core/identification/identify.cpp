@@ -27,10 +27,38 @@ SubstructureParameters fromGenes(const double* u, const SubstructureParameters& 
   return p;
 }
 
-// The residual vector behind a domain's fitness.
-Eigen::VectorXd residualsOf(const TimeDomainObjective* t, const FrequencyDomainObjective* f, const SubstructureParameters& p) {
-  return t ? t->residuals(p) : f->residuals(p);
-}
+// A domain's objective over the records fitted together: one pooled frequency-domain
+// objective, or each record's time-domain objective, their residuals one after the other.
+struct Objectives {
+  std::vector<std::unique_ptr<TimeDomainObjective>> time;
+  std::unique_ptr<FrequencyDomainObjective> frequency;
+  double c = 0.0;  // eq. 3.5's constant
+
+  Objectives(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records, const IdentifyOptions& opt)
+      : c(opt.objective.c) {
+    if (opt.domain == Domain::Frequency) {
+      frequency = std::make_unique<FrequencyDomainObjective>(model, records, opt.objective);
+      return;
+    }
+    for (const SubstructureRecord* r : records) time.push_back(std::make_unique<TimeDomainObjective>(model, *r, opt.objective));
+  }
+  Eigen::VectorXd residuals(const SubstructureParameters& p) const {
+    if (frequency) return frequency->residuals(p);
+    if (time.size() == 1) return time.front()->residuals(p);
+    std::vector<Eigen::VectorXd> parts;
+    Eigen::Index total = 0;
+    for (const auto& t : time) total += parts.emplace_back(t->residuals(p)).size();
+    Eigen::VectorXd all(total);
+    Eigen::Index at = 0;
+    for (const Eigen::VectorXd& r : parts) all.segment(at, r.size()) = r, at += r.size();
+    return all;
+  }
+  double fitness(const SubstructureParameters& p) const {
+    if (frequency) return frequency->fitness(p);
+    if (time.size() == 1) return time.front()->fitness(p);
+    return 1.0 / (c + residuals(p).squaredNorm());
+  }
+};
 
 // d r / d u by differences of `h` in gene units that stay inside [0, 1]: central inside,
 // one-sided within h of a bound. The model refuses a negative damping, so a difference
@@ -52,16 +80,16 @@ Eigen::MatrixXd boundedJacobian(const Residuals& residuals, const Eigen::VectorX
 // The residuals behind the fitness as a Ceres cost over the genes, with boundedJacobian.
 class BoundedResidualCost : public ceres::CostFunction {
  public:
-  BoundedResidualCost(const TimeDomainObjective* t, const FrequencyDomainObjective* f, const SubstructureParameters& start,
-                      const std::vector<Unknown>& unk, int residualCount)
-      : t_(t), f_(f), start_(start), unk_(unk) {
+  BoundedResidualCost(const Objectives& objectives, const SubstructureParameters& start, const std::vector<Unknown>& unk,
+                      int residualCount)
+      : objectives_(objectives), start_(start), unk_(unk) {
     mutable_parameter_block_sizes()->push_back(static_cast<int>(unk.size()));
     set_num_residuals(residualCount);
   }
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
     const Eigen::Index d = static_cast<Eigen::Index>(unk_.size()), m = num_residuals();
     const Eigen::Map<const Eigen::VectorXd> u(params[0], d);
-    auto at = [&](const Eigen::VectorXd& g) { return residualsOf(t_, f_, fromGenes(g.data(), start_, unk_)); };
+    auto at = [&](const Eigen::VectorXd& g) { return objectives_.residuals(fromGenes(g.data(), start_, unk_)); };
     try {
       Eigen::Map<Eigen::VectorXd>(residuals, m) = at(u);
       if (jacobians && jacobians[0])
@@ -75,8 +103,7 @@ class BoundedResidualCost : public ceres::CostFunction {
 
  private:
   static constexpr double kPolishStep = 1e-6;  // gene units: 1e-6 of each unknown's search range
-  const TimeDomainObjective* t_;
-  const FrequencyDomainObjective* f_;
+  const Objectives& objectives_;
   SubstructureParameters start_;
   std::vector<Unknown> unk_;
 };
@@ -130,16 +157,19 @@ void validateUnknowns(const std::vector<Unknown>& unknowns) {
 RecordIdentification identifyRecord(const ReducedSubstructure& model, const SubstructureRecord& rec,
                                     const SubstructureParameters& start, const std::vector<Unknown>& unk,
                                     const IdentifyOptions& opt, const ProgressFn& progress) {
+  return identifyRecords(model, {&rec}, start, unk, opt, progress);
+}
+
+RecordIdentification identifyRecords(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
+                                     const SubstructureParameters& start, const std::vector<Unknown>& unk,
+                                     const IdentifyOptions& opt, const ProgressFn& progress) {
   validateUnknowns(unk);
-  std::unique_ptr<TimeDomainObjective> tObj;
-  std::unique_ptr<FrequencyDomainObjective> fObj;
-  if (opt.domain == Domain::Time) tObj = std::make_unique<TimeDomainObjective>(model, rec, opt.objective);
-  else fObj = std::make_unique<FrequencyDomainObjective>(model, rec, opt.objective);
+  if (records.empty()) throw InputError("identification", "no record to identify");
+  std::string label;
+  for (const SubstructureRecord* r : records) label += (label.empty() ? "" : "+") + r->label;
+  const Objectives objectives(model, records, opt);
   const Eigen::Index d = static_cast<Eigen::Index>(unk.size());
-  const FitnessFn fitness = [&](const Eigen::VectorXd& u) {
-    const SubstructureParameters p = fromGenes(u.data(), start, unk);
-    return tObj ? tObj->fitness(p) : fObj->fitness(p);
-  };
+  const FitnessFn fitness = [&](const Eigen::VectorXd& u) { return objectives.fitness(fromGenes(u.data(), start, unk)); };
   Limits unit{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)};
   // Earlier results as genes; the GA clips them into each run's limits.
   std::vector<Eigen::VectorXd> seeds;
@@ -153,7 +183,7 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   }
   const GaResult ga = ssrmSearch(fitness, unit, opt.ga, progress, seeds);
   RecordIdentification out;
-  out.label = rec.label;
+  out.label = label;
   out.evaluations = ga.evaluations;
   out.cancelled = ga.cancelled;
   Eigen::VectorXd u = ga.best;
@@ -168,14 +198,14 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
     } catch (const NumericalError& e) {
       reason = e.what();
     }
-    throw NumericalError(rec.label + ": no parameter set inside the search limits could be evaluated after " +
+    throw NumericalError(label + ": no parameter set inside the search limits could be evaluated after " +
                          std::to_string(ga.evaluations) + " tries; at the last best, " + describe(p, unk) + ": " + reason);
   }
 
   // Local refinement and standard errors.
   if (opt.polish && !ga.cancelled) {
-    const Eigen::Index m = residualsOf(tObj.get(), fObj.get(), fromGenes(u.data(), start, unk)).size();
-    auto* cost = new BoundedResidualCost(tObj.get(), fObj.get(), start, unk, static_cast<int>(m));
+    const Eigen::Index m = objectives.residuals(fromGenes(u.data(), start, unk)).size();
+    auto* cost = new BoundedResidualCost(objectives, start, unk, static_cast<int>(m));
     ceres::Problem problem;
     problem.AddResidualBlock(cost, nullptr, u.data());
     for (int i = 0; i < d; ++i) {
@@ -197,7 +227,7 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
       f1 = 0.0;
     }
     if (!out.polished)
-      out.warnings.push_back(rec.label + ": the local refinement did not converge (" + sum.message + ", " +
+      out.warnings.push_back(label + ": the local refinement did not converge (" + sum.message + ", " +
                              std::to_string(sum.iterations.size()) + " iterations); the global search's best is kept, " +
                              describe(fromGenes(ga.best.data(), start, unk), unk));
     if (!out.polished || !(f1 >= out.fitness)) {
@@ -211,15 +241,15 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   // Standard errors from the Jacobian at the optimum: cov = s^2 (J^T J)^-1. The residuals
   // are band-limited, hence correlated; s^2 uses the effective number of independent
   // residuals (time domain: samples x band / Nyquist) rather than their count.
-  const Eigen::VectorXd r0 = residualsOf(tObj.get(), fObj.get(), out.parameters);
+  const Eigen::VectorXd r0 = objectives.residuals(out.parameters);
   if (!r0.allFinite())
-    throw NumericalError(rec.label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
+    throw NumericalError(label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
   const Eigen::MatrixXd J = boundedJacobian(
-      [&](const Eigen::VectorXd& g) { return residualsOf(tObj.get(), fObj.get(), fromGenes(g.data(), start, unk)); }, u, r0.size(),
+      [&](const Eigen::VectorXd& g) { return objectives.residuals(fromGenes(g.data(), start, unk)); }, u, r0.size(),
       1e-4);
   const double band = opt.objective.bandHighHz - opt.objective.bandLowHz;
-  const double independent = tObj ? static_cast<double>(r0.size()) * band / (rec.sampleRate / 2.0)
-                                  : static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines);
+  const double independent = objectives.frequency ? static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines)
+                                                  : static_cast<double>(r0.size()) * band / (records.front()->sampleRate / 2.0);
   const double s2 = r0.squaredNorm() / std::max(1.0, independent - static_cast<double>(d)) *
                     (static_cast<double>(r0.size()) / std::max(1.0, independent));
   const Eigen::MatrixXd JtJ = J.transpose() * J;
@@ -227,7 +257,7 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
   if (J.allFinite() && lu.isInvertible()) cov = s2 * lu.inverse();
   else
-    out.warnings.push_back(rec.label + ": no standard errors: the residuals' sensitivity to the unknowns is singular at " +
+    out.warnings.push_back(label + ": no standard errors: the residuals' sensitivity to the unknowns is singular at " +
                            describe(out.parameters, unk) + " (rank " + std::to_string(J.allFinite() ? lu.rank() : 0) + " of " +
                            std::to_string(d) + ")");
   for (Eigen::Index i = 0; i < d; ++i) {
@@ -240,7 +270,7 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
       char b[160];
       std::snprintf(b, sizeof b, ": %s = %.6g ended at its %s search bound (%.6g to %.6g); the optimum may lie outside", k.name.c_str(),
                     value, u[i] < 0.5 ? "lower" : "upper", k.min, k.max);
-      out.warnings.push_back(rec.label + b);
+      out.warnings.push_back(label + b);
     }
     bool weak = !std::isfinite(se) || se > 0.5 * std::abs(value);
     for (Eigen::Index j = 0; j < d; ++j) {

@@ -60,6 +60,15 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
                                     const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
                                     const IdentifyOptions& opt, const ProgressFn& progress = {});
 
+// One parameter set for several records of the same substructure, fitted together: the
+// frequency domain pools their spectra (FrequencyDomainObjective's pooled form), the time
+// domain sums their eq. 3.5 terms. The result's label joins the records' labels with "+".
+// Against errors in variables (issue 6, trap 3): the interface spectra's estimation error,
+// which the resonance of T amplifies, falls with the number of segments averaged.
+RecordIdentification identifyRecords(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
+                                     const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
+                                     const IdentifyOptions& opt, const ProgressFn& progress = {});
+
 struct ParameterSummary {
   double mean = 0.0, std = 0.0;
   double reference = 0.0;       // e.g. the static-test value of support_kr (0: none)

@@ -177,36 +177,52 @@ double TimeDomainObjective::fitness(const SubstructureParameters& p) const {
 
 FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec,
                                                    const ObjectiveOptions& opt)
+    : FrequencyDomainObjective(model, std::vector<const SubstructureRecord*>{&rec}, opt) {}
+
+FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& model,
+                                                   const std::vector<const SubstructureRecord*>& records, const ObjectiveOptions& opt)
     : model_(model), opt_(opt) {
-  validateRecord(rec, opt.samples, rec.label);
-  checkOptions(opt, rec.sampleRate, rec.label);
+  if (records.empty()) throw InputError("identification", "no record to fit");
+  const SubstructureRecord& rec = *records.front();
   const double fs = rec.sampleRate;
   const Eigen::Index first = static_cast<Eigen::Index>(std::llround(opt.skipSeconds * fs)), n = opt.samples;
+  const bool iv = opt.instrumentalVariable;
+  const Eigen::Index no = rec.internal.rows(), nc = 3 + no + (iv ? 1 : 0);
+  for (const SubstructureRecord* r : records) {
+    validateRecord(*r, opt.samples, r->label);
+    checkOptions(opt, r->sampleRate, r->label);
+    if (r->sampleRate != fs)
+      throw InputError(r->label, "sampled at " + std::to_string(r->sampleRate) + " Hz, unlike " + rec.label + " (" +
+                                     std::to_string(fs) + " Hz): pooled records must share one sample rate");
+    if (r->internal.rows() != no)
+      throw InputError(r->label, "has " + std::to_string(r->internal.rows()) + " internal channels, unlike " + rec.label);
+    if (iv && r->force.size() == 0)
+      throw InputError(r->label, "the instrumental-variable fit needs the hull force channel, and this record has none");
+  }
   if (n - first < opt.segment)
     throw InputError(rec.label, "after skip_seconds the record holds " + std::to_string(n - first) +
                                     " samples, less than one spectral segment of " + std::to_string(opt.segment));
   if (opt.nfft < opt.segment) throw InputError(rec.label, "the FFT length must not be shorter than the segment");
-  if (opt.instrumentalVariable && rec.force.size() == 0)
-    throw InputError(rec.label, "the instrumental-variable fit needs the hull force channel, and this record has none");
-  const bool iv = opt.instrumentalVariable;
-  const Eigen::Index no = rec.internal.rows(), nc = 3 + no + (iv ? 1 : 0);
   const double df = fs / static_cast<double>(opt.nfft);
   const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(opt.bandLowHz / df)),
                      kHi = static_cast<Eigen::Index>(std::floor(opt.bandHighHz / df));
   const Eigen::Index p = opt.parzenLines, a = std::max<Eigen::Index>(0, kLo - p), b = std::min<Eigen::Index>(opt.nfft / 2, kHi + p);
-  // Hann-windowed segments with 50% overlap, zero-padded: S = E[X X^H] on lines a..b.
+  // Hann-windowed segments with 50% overlap, zero-padded: S = E[X X^H] on lines a..b, the
+  // expectation taken over every record's segments.
   const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, opt.segment);
   std::vector<Eigen::MatrixXcd> S(static_cast<size_t>(b - a + 1), Eigen::MatrixXcd::Zero(nc, nc));
   int segments = 0;
   Eigen::MatrixXcd X(b - a + 1, nc);
-  for (Eigen::Index s = first; s + opt.segment <= n; s += opt.segment / 2, ++segments) {
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      const Eigen::VectorXd x = c < 3 ? Eigen::VectorXd(rec.interface.row(c).segment(s, opt.segment).transpose())
-                                : c < 3 + no ? Eigen::VectorXd(rec.internal.row(c - 3).segment(s, opt.segment).transpose())
-                                             : Eigen::VectorXd(rec.force.segment(s, opt.segment));
-      X.col(c) = dsp::rfft(x.cwiseProduct(w), opt.nfft).segment(a, b - a + 1);
+  for (const SubstructureRecord* r : records) {
+    auto channel = [&](Eigen::Index c, Eigen::Index s) -> Eigen::VectorXd {
+      if (c < 3) return r->interface.row(c).segment(s, opt.segment).transpose();
+      if (c < 3 + no) return r->internal.row(c - 3).segment(s, opt.segment).transpose();
+      return r->force.segment(s, opt.segment);
+    };
+    for (Eigen::Index s = first; s + opt.segment <= n; s += opt.segment / 2, ++segments) {
+      for (Eigen::Index c = 0; c < nc; ++c) X.col(c) = dsp::rfft(channel(c, s).cwiseProduct(w), opt.nfft).segment(a, b - a + 1);
+      for (Eigen::Index k = 0; k <= b - a; ++k) S[static_cast<size_t>(k)] += X.row(k).transpose() * X.row(k).conjugate();
     }
-    for (Eigen::Index k = 0; k <= b - a; ++k) S[static_cast<size_t>(k)] += X.row(k).transpose() * X.row(k).conjugate();
   }
   const double scale = 2.0 / (fs * w.squaredNorm() * segments);
   // Parzen smoothing of every entry along frequency (thesis Appendix B).
@@ -237,13 +253,16 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   syyRe_ = syy.real(), syyIm_ = syy.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
-  Eigen::VectorXd ms(no);
-  for (Eigen::Index i = 0; i < no; ++i) ms[i] = rec.internal.row(i).segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
-  weight_ = (ms * ms.transpose()).cwiseSqrt().cwiseInverse();
-  if (iv) {
-    const double mf = rec.force.segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
-    ivWeight_ = (ms * mf).cwiseSqrt().cwiseInverse();
+  // Mean squares over every record's fitted samples.
+  const double used = static_cast<double>((n - first) * static_cast<Eigen::Index>(records.size()));
+  Eigen::VectorXd ms = Eigen::VectorXd::Zero(no);
+  double mf = 0.0;
+  for (const SubstructureRecord* r : records) {
+    for (Eigen::Index i = 0; i < no; ++i) ms[i] += r->internal.row(i).segment(first, n - first).squaredNorm() / used;
+    if (iv) mf += r->force.segment(first, n - first).squaredNorm() / used;
   }
+  weight_ = (ms * ms.transpose()).cwiseSqrt().cwiseInverse();
+  if (iv) ivWeight_ = (ms * mf).cwiseSqrt().cwiseInverse();
   if (no != model.outputCount())
     throw InputError(rec.label, "the record has " + std::to_string(no) + " internal channels, the model " + std::to_string(model.outputCount()));
 }

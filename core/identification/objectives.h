@@ -61,6 +61,13 @@ class TimeDomainObjective {
 class FrequencyDomainObjective {
  public:
   FrequencyDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
+  // Pooled over several records of the same substructure (one parameter set for all): the
+  // spectra average every record's segments, the normalising mean squares every record's
+  // samples. E[S_yy] = T E[S_aa] T^H holds for each record, so it holds for the average,
+  // whose estimation variance falls with the number of segments. The records must share
+  // one sample rate.
+  FrequencyDomainObjective(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
+                           const ObjectiveOptions& opt);
   Eigen::VectorXd residuals(const SubstructureParameters& p) const;  // weighted |S^meas - S^sim| terms
   double fitness(const SubstructureParameters& p) const;
   const Eigen::VectorXd& frequencyHz() const { return freqHz_; }

@@ -123,6 +123,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                       {"runs", opt.ga.runs},
                       {"generations", opt.ga.generations},
                       {"instrumental_variable", opt.objective.instrumentalVariable},
+                      {"pool", args.flag("pool")},
                       {"unknowns", unk}};
   std::map<std::string, json> done;
   if (checkpoint && fs::exists(*checkpoint)) {
@@ -143,8 +144,22 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   auto saveCheckpoint = [&] {
     if (checkpoint) writeFileAtomically(*checkpoint, json{{"settings", settings}, {"records", records}}.dump(1) + "\n");
   };
+  // --pool: one identification of all chosen records together (identifyRecords), their
+  // spectra pooled in the frequency domain; it is one "record" of the output.
+  const bool pool = args.flag("pool");
+  std::vector<acq::LoadedRecord> pooled;
+  std::string pooledLabel;  // as identifyRecords labels the pooled result
+  for (size_t i : chosen) pooledLabel += (pooledLabel.empty() ? "" : "+") + s.dynamicTests[i].label;
   for (size_t i : chosen) {
-    if (const auto it = done.find(s.dynamicTests[i].label); it != done.end()) {
+    if (pool) {
+      pooled.push_back(setup.load(i));
+      for (const std::string& w : pooled.back().warnings) {
+        warnings.push_back(w);
+        err << "warning: " << w << "\n";
+      }
+      if (i != chosen.back()) continue;
+    }
+    if (const auto it = done.find(pool ? pooledLabel : s.dynamicTests[i].label); it != done.end()) {
       records.push_back(it->second);
       krs.push_back(it->second["parameters"]["support_kr"].get<double>());
       resumed.push_back(it->first);
@@ -152,17 +167,25 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
       continue;
     }
-    const acq::LoadedRecord loaded = setup.load(i);
-    const ident::SubstructureRecord& rec = loaded.record;
-    json resolution = json::object();
-    for (const auto& [channel, db] : loaded.quantisationSnrDb) resolution[channel] = db;
-    for (const std::string& w : loaded.warnings) {
-      warnings.push_back(w);
-      err << "warning: " << w << "\n";
+    if (!pool) {
+      pooled.assign(1, setup.load(i));
+      for (const std::string& w : pooled.back().warnings) {
+        warnings.push_back(w);
+        err << "warning: " << w << "\n";
+      }
     }
+    std::vector<const ident::SubstructureRecord*> recs;
+    json files = json::array(), resolution = json::object();
+    for (const acq::LoadedRecord& l : pooled) {
+      recs.push_back(&l.record);
+      for (const auto& [channel, db] : l.quantisationSnrDb)
+        resolution[channel] = resolution.contains(channel) ? std::min(resolution[channel].get<double>(), db) : db;
+    }
+    for (size_t k : pool ? chosen : std::vector<size_t>{i}) files.push_back(s.dynamicTests[k].record);
+    const std::string recordLabel = pool ? pooledLabel : s.dynamicTests[i].label;
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
-        json line{{"record", rec.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
+        json line{{"record", recordLabel}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
                   {"mean_fitness", g.meanFitness}, {"evaluations", g.evaluations}};
         json best, lim;
         for (size_t k = 0; k < unknowns.size(); ++k) {
@@ -177,13 +200,13 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       }
       return true;
     };
-    const ident::RecordIdentification r = ident::identifyRecord(setup.model(), rec, start, unknowns, opt, pf);
+    const ident::RecordIdentification r = ident::identifyRecords(setup.model(), recs, start, unknowns, opt, pf);
     for (const std::string& w : r.warnings) {
       warnings.push_back(w);
       err << "warning: " << w << "\n";
     }
     krs.push_back(r.parameters.supportKr);
-    records.push_back({{"label", r.label}, {"record", s.dynamicTests[i].record}, {"parameters", paramsJson(r.parameters)},
+    records.push_back({{"label", r.label}, {"record", pool ? files : files[0]}, {"parameters", paramsJson(r.parameters)},
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
                        {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
                        {"polished", r.polished}, {"polish_message", r.polishMessage}, {"warnings", r.warnings},
@@ -225,8 +248,8 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--instrument force] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
-     {"json", "progress"},
+     "[--runs N] [--generations N] [--instrument force] [--pool] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
+     {"json", "progress", "pool"},
      {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "checkpoint", "undamaged"},
      &runIdentify});
 
