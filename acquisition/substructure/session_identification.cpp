@@ -49,6 +49,8 @@ ident::IdentifyOptions SessionIdentification::options(ident::Domain domain) cons
   opt.objective.bandHighHz = id.bandHighHz;
   opt.objective.samples = id.samples;
   opt.objective.skipSeconds = id.skipSeconds;
+  opt.objective.noiseBeginSeconds = id.noiseBeginSeconds;
+  opt.objective.noiseEndSeconds = id.noiseEndSeconds;
   return opt;
 }
 
@@ -92,7 +94,7 @@ LoadedRecord SessionIdentification::load(std::size_t index) const {
   if (inBandModes_.empty() || n < 1024) return out;
   for (std::size_t c = 0; c < recorded.size(); ++c) {
     const Eigen::VectorXd x = recorded[c].values.segment(first, n);
-    const double step = dsp::quantisationStep(recorded[c].values);
+    const double step = rec.quantisationStep[static_cast<Eigen::Index>(c)];
     if (!(step > 0.0)) continue;  // not on a grid: nothing to say
     double worst = std::numeric_limits<double>::infinity();
     for (double fm : inBandModes_) worst = std::min(worst, dsp::snrAboveQuantisationDb(x, rec.sampleRate, step, 0.98 * fm, 1.02 * fm));

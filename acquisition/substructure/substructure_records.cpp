@@ -6,6 +6,7 @@
 #include "acquisition/channel_map.h"
 #include "acquisition/scope/scope_import.h"
 #include "core/dsp/differentiate.h"
+#include "core/dsp/quantisation.h"
 #include "core/util/error.h"
 
 namespace spud::acq {
@@ -72,10 +73,14 @@ ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t i
     for (int k = 0; k < 3; ++k) recorded->push_back({s.channels[plan.interfaceChannel[k]].channel, r.interface.row(k).transpose()});
     for (int i : plan.internal) recorded->push_back({s.channels[i].channel, row(find(i).values)});
   }
-  if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
   r.internal.resize(static_cast<Eigen::Index>(plan.internal.size()), n);
   for (size_t i = 0; i < plan.internal.size(); ++i)
     r.internal.row(static_cast<Eigen::Index>(i)) = row(find(plan.internal[i]).values).transpose();
+  r.quantisationStep.resize(3 + r.internal.rows());
+  for (Eigen::Index c = 0; c < r.quantisationStep.size(); ++c)
+    r.quantisationStep[c] = dsp::quantisationStep(c < 3 ? r.interface.row(c).transpose() : r.internal.row(c - 3).transpose());
+  if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
+  r.gyroDifferentiated = plan.gyro;
   if (plan.force >= 0) r.force = row(find(plan.force).values);
   return r;
 }

@@ -56,6 +56,57 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
   return f;
 }
 
+// Channel c of a record: the interface's three, then the internal outputs.
+Eigen::Ref<const Eigen::RowVectorXd> channelRow(const SubstructureRecord& r, Eigen::Index c) {
+  return c < 3 ? r.interface.row(c) : r.internal.row(c - 3);
+}
+
+// A record's noise PSD on the band lines kLo..kLo+L-1 (lines x channels, interface 3 then
+// internal): per line the larger of the quantisation floor and the quiet window's Welch PSD
+// (Hann segments `w` with 50% overlap, zero-padded to nfft, averaged over +-half the
+// smoothing width). The tail measures the whole floor when the noise dithers the quantiser;
+// a noise well below one step leaves the quantiser on one code there, and the tail reads
+// less than the rounding error of the busy signal during the drive, which the step gives.
+Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& opt, const Eigen::VectorXd& w, Eigen::Index kLo,
+                           Eigen::Index L) {
+  const double fs = r.sampleRate, df = fs / static_cast<double>(opt.nfft);
+  const Eigen::Index channels = 3 + r.internal.rows();
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(L, channels);
+  if (r.quantisationStep.size() == channels)
+    for (Eigen::Index c = 0; c < channels; ++c) {
+      const double level = r.quantisationStep[c] * r.quantisationStep[c] / (6.0 * fs);
+      for (Eigen::Index k = 0; k < L; ++k) {
+        const double omega = 2 * std::numbers::pi * df * static_cast<double>(kLo + k);
+        N(k, c) = (c == 2 && r.gyroDifferentiated) ? level * omega * omega : level;
+      }
+    }
+  if (!opt.hasNoiseWindow()) return N;
+  const Eigen::Index nb = static_cast<Eigen::Index>(std::llround(opt.noiseBeginSeconds * fs)),
+                     ne = std::min<Eigen::Index>(static_cast<Eigen::Index>(std::llround(opt.noiseEndSeconds * fs)), r.interface.cols());
+  const Eigen::Index seg = w.size();
+  if (ne - nb < seg)
+    throw InputError(r.label + " noise window", "the record holds " + std::to_string(std::max<Eigen::Index>(0, ne - nb)) +
+                                                    " samples in it, fewer than one spectral segment of " + std::to_string(seg) +
+                                                    " (identification.noise_window_s)");
+  const Eigen::Index half = static_cast<Eigen::Index>(std::llround(opt.noiseSmoothingHz / 2.0 / df));
+  for (Eigen::Index c = 0; c < channels; ++c) {
+    const Eigen::VectorXd x = channelRow(r, c).segment(nb, ne - nb).transpose();
+    Eigen::VectorXd cumulative = Eigen::VectorXd::Zero(opt.nfft / 2 + 2);  // running sum of the PSD over lines
+    int segments = 0;
+    for (Eigen::Index s = 0; s + seg <= x.size(); s += seg / 2, ++segments) {
+      const Eigen::VectorXd p = dsp::rfft(x.segment(s, seg).cwiseProduct(w), opt.nfft).cwiseAbs2();
+      for (Eigen::Index k = 0; k < p.size(); ++k) cumulative[k + 1] += p[k];
+    }
+    for (Eigen::Index k = 1; k < cumulative.size(); ++k) cumulative[k] += cumulative[k - 1];
+    const double scale = 2.0 / (fs * w.squaredNorm() * segments);
+    for (Eigen::Index k = 0; k < L; ++k) {
+      const Eigen::Index lo = std::max<Eigen::Index>(1, kLo + k - half), hi = std::min<Eigen::Index>(opt.nfft / 2, kLo + k + half);
+      N(k, c) = std::max(N(k, c), scale * (cumulative[hi + 1] - cumulative[lo]) / static_cast<double>(hi - lo + 1));
+    }
+  }
+  return N;
+}
+
 // Y_k = sum_c T_c(w_k) X_c(w_k) on n lines, written interleaved (re, im) into the FFT
 // workspace. T's three columns of one output lie `stride` apart, X's three `n` apart.
 __attribute__((target_clones("arch=x86-64-v3", "default")))
@@ -250,6 +301,13 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
     }
   }
   saaFactor_ = hermitianFactor3(saa);
+  noiseIn_ = Eigen::MatrixXd::Zero(L, 3);
+  if (opt.compensateNoise && !iv) {  // the instrument's cross-spectra need none
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(L, 3 + no);
+    for (const SubstructureRecord* r : records) N += noiseFloor(*r, opt, w, kLo, L) / static_cast<double>(records.size());
+    noiseIn_ = N.leftCols(3);
+    for (Eigen::Index j = 0; j < no; ++j) syy.col(j * no + j) -= N.col(3 + j).cast<std::complex<double>>();
+  }
   syyRe_ = syy.real(), syyIm_ = syy.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
   omega_ = freqHz_ * (2 * std::numbers::pi);
@@ -277,8 +335,23 @@ struct CrossTerms {
   const double* saaFactor;        // S_aa = L L^H, L x 9
   const double *syyR, *syyI;      // S_yy^meas, L x (no * no)
   const double* weight;           // no x no, column-major
+  const double* noise;            // N_a, L x 3 (zero without noise compensation)
   Eigen::Index no, L;
 };
+
+// (T N_a T^H)_jl on line k: sum_c N_c T_jc conj(T_lc), the expected share of the interface
+// noise in the modelled cross-spectrum, which the model takes off.
+__attribute__((always_inline)) inline void inputNoiseTerm(const CrossTerms& t, Eigen::Index j, Eigen::Index l, Eigen::Index k,
+                                                          double& re, double& im) {
+  const Eigen::Index L = t.L;
+  re = 0.0, im = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    const double n = t.noise[c * L + k], u = t.tr[(j * 3 + c) * L + k], v = t.ti[(j * 3 + c) * L + k],
+                 a = t.tr[(l * 3 + c) * L + k], b = t.ti[(l * 3 + c) * L + k];
+    re += n * (u * a + v * b);
+    im += n * (v * a - u * b);
+  }
+}
 
 // W = T L on lines k0..k0+n-1, wr/wi[(j * 3 + d) * kLineChunk + k], so that
 // T S_aa T^H = W W^H. Inlined into each clone of its callers.
@@ -312,7 +385,7 @@ __attribute__((always_inline)) inline void factorProduct(const CrossTerms& t, Ei
   }
 }
 
-// Lines k0..k0+n-1: acc[k] += sum over j <= l of w_jl |S^meas_jl - (W W^H)_jl|; the terms
+// Lines k0..k0+n-1: acc[k] += sum over j <= l of w_jl |S^meas_jl - (W W^H - T N_a T^H)_jl|; the terms
 // also go to residuals[k * pairs + pair] when given. An auto-spectrum is real in both, so
 // its term is an absolute value. All inner loops run over lines (vectorised); cloned for
 // AVX2+FMA where the CPU has it.
@@ -330,14 +403,19 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
       const double *ajr = wr + j * 3 * kLineChunk, *aji = wi + j * 3 * kLineChunk;
       const double *alr = wr + l * 3 * kLineChunk, *ali = wi + l * 3 * kLineChunk;
       double r[kLineChunk];
+      // (SPUD_IVDEP: reading T again for the noise term made GCC's alias checks give up on
+      // these loops; acc and r are disjoint from every input.)
       if (j == l) {
+        SPUD_IVDEP
         for (Eigen::Index k = 0; k < n; ++k) {
-          double s = 0.0;  // (W W^H)_jj = sum_d |W_jd|^2
+          double s = 0.0, nr, ni;  // (W W^H)_jj = sum_d |W_jd|^2
           for (int d = 0; d < 3; ++d) s += ajr[d * kLineChunk + k] * ajr[d * kLineChunk + k] + aji[d * kLineChunk + k] * aji[d * kLineChunk + k];
-          r[k] = std::fabs(mr[k] - s) * w;
+          inputNoiseTerm(t, j, j, k0 + k, nr, ni);
+          r[k] = std::fabs(mr[k] - s + nr) * w;
           acc[k] += r[k];
         }
       } else {
+        SPUD_IVDEP
         for (Eigen::Index k = 0; k < n; ++k) {
           double sr = 0.0, si = 0.0;  // (W W^H)_jl = sum_d W_jd conj(W_ld)
           for (int d = 0; d < 3; ++d) {
@@ -346,7 +424,9 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
             sr += u * a + v * b;
             si += v * a - u * b;
           }
-          const double dr = mr[k] - sr, di = mi[k] - si;
+          double nr, ni;
+          inputNoiseTerm(t, j, l, k0 + k, nr, ni);
+          const double dr = mr[k] - sr + nr, di = mi[k] - si + ni;
           r[k] = std::sqrt(dr * dr + di * di) * w;
           acc[k] += r[k];
         }
@@ -357,17 +437,18 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
     }
 }
 
-// (W W^H)_jj on lines k0..k0+n-1 into psd (outputs x lines, column-major).
+// (W W^H - T N_a T^H)_jj on lines k0..k0+n-1 into psd (outputs x lines, column-major).
 void autoSpectraChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr, double* wi, Eigen::MatrixXd& psd) {
   factorProduct(t, k0, n, wr, wi);
   for (Eigen::Index j = 0; j < t.no; ++j)
     for (Eigen::Index k = 0; k < n; ++k) {
-      double s = 0.0;
+      double s = 0.0, nr, ni;
       for (int d = 0; d < 3; ++d) {
         const Eigen::Index i = (j * 3 + d) * kLineChunk + k;
         s += wr[i] * wr[i] + wi[i] * wi[i];
       }
-      psd(j, k0 + k) = s;
+      inputNoiseTerm(t, j, j, k0 + k, nr, ni);
+      psd(j, k0 + k) = s - nr;
     }
 }
 
@@ -395,7 +476,7 @@ double FrequencyDomainObjective::evaluate(const SubstructureParameters& p, Eigen
     return sum;
   }
   if (residuals) residuals->resize(L * no * (no + 1) / 2);
-  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
+  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), noiseIn_.data(), no, L};
   std::vector<double> u(static_cast<size_t>(2 * no * 3 * kLineChunk)), acc(static_cast<size_t>(kLineChunk), 0.0);
   for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)
     crossResidualChunk(t, k0, std::min(kLineChunk, L - k0), u.data(), u.data() + no * 3 * kLineChunk, acc.data(),
@@ -424,7 +505,7 @@ Eigen::MatrixXd FrequencyDomainObjective::simulatedPsd(const SubstructureParamet
   Eigen::MatrixXd Tre, Tim;
   transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
   const Eigen::Index no = weight_.rows(), L = omega_.size();
-  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), no, L};
+  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), noiseIn_.data(), no, L};
   std::vector<double> w(static_cast<size_t>(2 * no * 3 * kLineChunk));
   Eigen::MatrixXd out(no, L);
   for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)

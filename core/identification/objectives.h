@@ -28,6 +28,20 @@ struct ObjectiveOptions {
   // interface and internal channels that is uncorrelated with the force drops out in
   // expectation. Needs the record's force channel.
   bool instrumentalVariable = false;
+  // Frequency domain, PSD form, against errors in variables (issue 6, trap 3): each
+  // channel's noise PSD N_c is taken off in expectation, E[S_yy] = T (E[S_aa] - N_a) T^H + N_y,
+  // so the model is T S_aa T^H - T N_a T^H and the measurement S_yy - N_y. Without it, the
+  // input noise amplified by the resonance of T is answered with more damping. N_c on each
+  // line is the larger of the channel's quantisation floor (step^2 / (6 fs), times omega^2
+  // for the differentiated gyro, where SubstructureRecord::quantisationStep knows the steps)
+  // and, when a quiet window is given, its PSD there, smoothed over noiseSmoothingHz. Assumes
+  // each channel's noise is its own (independent sensors and scope channels) and stationary.
+  bool compensateNoise = true;
+  // A stretch of each record with the shaker off, [noiseBeginSeconds, noiseEndSeconds) from
+  // the record's first sample (as skip_seconds); none while noiseEndSeconds <= noiseBeginSeconds.
+  double noiseBeginSeconds = 0.0, noiseEndSeconds = 0.0;
+  double noiseSmoothingHz = 25.0;
+  bool hasNoiseWindow() const { return noiseEndSeconds > noiseBeginSeconds; }
 };
 
 // Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
@@ -92,6 +106,7 @@ class FrequencyDomainObjective {
   Eigen::MatrixXcd saf_, syf_;
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
   Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])
+  Eigen::MatrixXd noiseIn_;                  // N_a on the band lines, L x 3 (zero without compensation)
 };
 
 }  // namespace spud::ident

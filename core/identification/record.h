@@ -11,6 +11,13 @@ struct SubstructureRecord {
   Eigen::MatrixXd interface;   // 3 x N: acceleration_x, acceleration_y (m/s^2), angular acceleration (rad/s^2)
   Eigen::MatrixXd internal;    // outputs x N: measured internal accelerations (m/s^2)
   Eigen::VectorXd force;       // hull force (N), empty if not recorded
+  // Optional (empty: not known), per channel (interface 3, then internal): the recording's
+  // quantisation step in the record's units before any differentiation, 0 where the
+  // values lie on no grid. When `gyroDifferentiated`, interface channel 2 was recorded as
+  // angular velocity (its step in rad/s) and differentiated, so its quantisation noise PSD
+  // grows as omega^2.
+  Eigen::VectorXd quantisationStep;
+  bool gyroDifferentiated = false;
 };
 
 // Throws InputError naming `where` if the record cannot be used: mismatched lengths,

@@ -40,6 +40,12 @@ struct IdentificationSpec {
   double bandLowHz = 0.0, bandHighHz = 0.0;
   int samples = 4096;
   double skipSeconds = 0.0;
+  // Addition to v1, `noise_window_s: [begin, end]`: a stretch of every shaker record with
+  // the shaker off, in seconds from the record's first sample (as skip_seconds), that
+  // measures each channel's noise floor for the frequency domain's noise compensation.
+  // Absent: begin = end = 0.
+  double noiseBeginSeconds = 0.0, noiseEndSeconds = 0.0;
+  bool hasNoiseWindow() const { return noiseEndSeconds > noiseBeginSeconds; }
 };
 
 struct ImpactTestSpec {

@@ -95,6 +95,15 @@ IdentificationSpec parseIdentification(const json& id, const RigSpec& rig, const
   if (spec.samples < 16) jsonf::fail(source, p + ".samples", "at least 16 samples are needed");
   spec.skipSeconds = jsonf::number(id, "skip_seconds", 0.0, source, p);
   if (spec.skipSeconds < 0.0) jsonf::fail(source, p + ".skip_seconds", "must not be negative");
+  if (id.contains("noise_window_s")) {
+    const json& nw = id["noise_window_s"];
+    if (!nw.is_array() || nw.size() != 2 || !nw[0].is_number() || !nw[1].is_number())
+      jsonf::fail(source, p + ".noise_window_s", "expected [begin, end] in seconds from the record's first sample");
+    spec.noiseBeginSeconds = nw[0].get<double>();
+    spec.noiseEndSeconds = nw[1].get<double>();
+    if (!(spec.noiseBeginSeconds >= 0.0 && spec.noiseEndSeconds > spec.noiseBeginSeconds))
+      jsonf::fail(source, p + ".noise_window_s", "expected 0 <= begin < end");
+  }
   return spec;
 }
 
@@ -113,11 +122,13 @@ std::map<std::string, json> entriesByKey(const json& manifest, const char* array
 json identificationToJson(const IdentificationSpec& id) {
   json unknowns = json::object();
   for (const UnknownBounds& u : id.unknowns) unknowns[u.name] = {{"min", u.min}, {"max", u.max}};
-  return json{{"substructure", {{"leg", id.substructure.leg}, {"interface_height", id.substructure.interfaceHeight}}},
-              {"unknowns", unknowns},
-              {"band_hz", {id.bandLowHz, id.bandHighHz}},
-              {"samples", id.samples},
-              {"skip_seconds", id.skipSeconds}};
+  json out{{"substructure", {{"leg", id.substructure.leg}, {"interface_height", id.substructure.interfaceHeight}}},
+            {"unknowns", unknowns},
+            {"band_hz", {id.bandLowHz, id.bandHighHz}},
+            {"samples", id.samples},
+            {"skip_seconds", id.skipSeconds}};
+  if (id.hasNoiseWindow()) out["noise_window_s"] = {id.noiseBeginSeconds, id.noiseEndSeconds};
+  return out;
 }
 
 void validateDynamicTests(const Session& s) {

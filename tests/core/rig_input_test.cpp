@@ -216,3 +216,25 @@ TEST(RigInput, EditedIdentificationBlockIsWrittenCheckedAndKeepsUnknownFields) {
     EXPECT_NE(std::string(e.what()).find("identification.band_hz"), std::string::npos) << e.what();
   }
 }
+
+TEST(RigInput, TheNoiseWindowReadsWritesBackAndIsCheckedNamingTheField) {
+  // identification.noise_window_s, an addition to v1: [begin, end] s of the shaker records.
+  nlohmann::json m = defaultManifest();
+  EXPECT_FALSE(parseSession(m, "session.json").identification->hasNoiseWindow());  // absent: none
+  m["identification"]["noise_window_s"] = {2.5, 4.9};
+  const Session s = parseSession(m, "session.json");
+  EXPECT_EQ(s.identification->noiseBeginSeconds, 2.5);
+  EXPECT_EQ(s.identification->noiseEndSeconds, 4.9);
+  const Session back = parseSession(sessionToJson(s), "written");
+  EXPECT_EQ(back.identification->noiseBeginSeconds, 2.5);
+  EXPECT_EQ(back.identification->noiseEndSeconds, 4.9);
+  for (const nlohmann::json& bad : {nlohmann::json{4.9, 2.5}, nlohmann::json{-1.0, 2.0}, nlohmann::json{1.0}, nlohmann::json("2.5-4.9")}) {
+    m["identification"]["noise_window_s"] = bad;
+    try {
+      parseSession(m, "session.json");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("identification.noise_window_s"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -140,6 +140,16 @@ json sessionManifest(const VlabCase& c) {
                            {"band_hz", {id.bandLowHz, id.bandHighHz}},
                            {"samples", id.samples},
                            {"skip_seconds", id.skipSeconds}};
+    // The shaker records' quiet end, for the frequency domain's noise floor: from 1.5 s after
+    // the drive (5 decay times of the in-band leg modes, zeta ~0.2% near 280 Hz) to the end,
+    // written when it holds two spectral segments of 2048 samples.
+    if (c.shaker.records > 0) {
+      const acq::ExcitationOptions& o = c.shaker.excitation;
+      const double driveEnd = c.shaker.pretrigger + static_cast<double>(acq::recordSamples(o)) / o.sampleRateHz;
+      const double begin = std::ceil((driveEnd + 1.5) * 1000.0) / 1000.0,
+                   end = static_cast<double>(c.scope.points) / c.scope.shakerRateHz;
+      if (end - begin >= 2 * 2048 / c.scope.shakerRateHz) j["identification"]["noise_window_s"] = {begin, end};
+    }
   }
   json dyn = json::array();
   for (int i = 0; i < c.shaker.records; ++i)

@@ -2,6 +2,7 @@
 // fixity (and Rayleigh damping) from the session's shaker records, record by record, in
 // the time or the frequency domain (issue 6).
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -84,6 +85,23 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
     opt.objective.instrumentalVariable = true;
   }
+  // Frequency-domain noise compensation (ObjectiveOptions::compensateNoise): on unless
+  // --noise-compensation off; --noise-window BEGIN,END sets or overrides the session's
+  // identification.noise_window_s.
+  const std::string compensation = args.option("noise-compensation", "on");
+  if (compensation != "on" && compensation != "off") throw UsageError{"--noise-compensation must be on or off"};
+  opt.objective.compensateNoise = compensation == "on";
+  if (const auto nw = args.option("noise-window")) {
+    const std::size_t comma = nw->find(',');
+    char* end = nullptr;
+    const double b = std::strtod(nw->c_str(), &end);
+    const bool first = comma != std::string::npos && end == nw->c_str() + comma;
+    const double e = first ? std::strtod(nw->c_str() + comma + 1, &end) : 0.0;
+    if (!first || *end != '\0' || !(b >= 0.0 && e > b))
+      throw UsageError{"--noise-window: expected BEGIN,END in seconds from the record's first sample, 0 <= BEGIN < END"};
+    opt.objective.noiseBeginSeconds = b;
+    opt.objective.noiseEndSeconds = e;
+  }
   opt.ga.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   opt.ga.runs = static_cast<int>(args.integer("runs", opt.ga.runs));
   opt.ga.generations = static_cast<int>(args.integer("generations", opt.ga.generations));
@@ -124,6 +142,10 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                       {"generations", opt.ga.generations},
                       {"instrumental_variable", opt.objective.instrumentalVariable},
                       {"pool", args.flag("pool")},
+                      {"noise_compensation", opt.objective.compensateNoise},
+                      {"noise_window_s", opt.objective.hasNoiseWindow()
+                                             ? json{opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds}
+                                             : json()},
                       {"unknowns", unk}};
   std::map<std::string, json> done;
   if (checkpoint && fs::exists(*checkpoint)) {
@@ -218,6 +240,10 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
            {"summary", {{"support_kr", {{"mean", sum.mean}, {"std", sum.std}, {"reference", sum.reference},
                                           {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
            {"warnings", warnings}};
+  // How the frequency domain treated the noise (the time domain takes none off).
+  doc["noise_compensation"] = {{"on", domain == "frequency" && opt.objective.compensateNoise && !opt.objective.instrumentalVariable},
+                               {"window_s", settings["noise_window_s"]}};
+  doc["pooled"] = pool;
   if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};
   std::optional<ident::DamageSummary> damage;
   if (undamagedFile) {
@@ -248,9 +274,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--instrument force] [--pool] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
+     "[--runs N] [--generations N] [--instrument force] [--pool] [--noise-compensation on|off] [--noise-window BEGIN,END] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
      {"json", "progress", "pool"},
-     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "checkpoint", "undamaged"},
+     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "noise-compensation", "noise-window", "checkpoint", "undamaged"},
      &runIdentify});
 
 }  // namespace

@@ -58,10 +58,45 @@ double timeDomainSum(const ReducedSubstructure& model, const SubstructureRecord&
   return sum;
 }
 
+// Noise PSD of every channel (columns: interface 3, then internal) on every line, written
+// out: the larger of the quantisation floor step^2 / (6 fs) (times omega^2 for the
+// differentiated gyro) and the quiet window's Welch PSD averaged over the lines within half
+// the smoothing width.
+Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOptions& o) {
+  const double fs = rec.sampleRate, df = fs / static_cast<double>(o.nfft);
+  const Eigen::Index nc = 3 + rec.internal.rows(), lines = o.nfft / 2 + 1;
+  const Eigen::Index nb = std::llround(o.noiseBeginSeconds * fs), ne = std::llround(o.noiseEndSeconds * fs);
+  const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, o.segment);
+  const Eigen::Index half = std::llround(o.noiseSmoothingHz / 2.0 / df);
+  Eigen::MatrixXd out(lines, nc);
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    Eigen::VectorXd welch = Eigen::VectorXd::Zero(lines);
+    int segments = 0;
+    for (Eigen::Index s = nb; s + o.segment <= ne; s += o.segment / 2, ++segments) {
+      const Eigen::VectorXd x = c < 3 ? rec.interface.row(c).segment(s, o.segment).transpose()
+                                      : rec.internal.row(c - 3).segment(s, o.segment).transpose();
+      welch += dsp::rfft(x.cwiseProduct(w), o.nfft).cwiseAbs2();
+    }
+    welch *= 2.0 / (fs * w.squaredNorm() * segments);
+    for (Eigen::Index k = 0; k < lines; ++k) {
+      const double omega = 2 * std::numbers::pi * df * static_cast<double>(k);
+      double q = rec.quantisationStep[c] * rec.quantisationStep[c] / (6.0 * fs);
+      if (c == 2 && rec.gyroDifferentiated) q *= omega * omega;
+      double sum = 0.0;
+      int count = 0;
+      for (Eigen::Index line = std::max<Eigen::Index>(1, k - half); line <= std::min<Eigen::Index>(lines - 1, k + half); ++line, ++count)
+        sum += welch[line];
+      out(k, c) = std::max(q, sum / count);
+    }
+  }
+  return out;
+}
+
 // Eq. 4.1: Welch cross-spectral matrices of all channels (Hann segments, 50% overlap,
-// zero-padded), Parzen-smoothed entry by entry, S_sim = T S_aa T^H per line.
+// zero-padded), Parzen-smoothed entry by entry, S_sim = T S_aa T^H per line. With
+// `noise`, each channel's noiseLevels are taken off its auto-spectrum first.
 double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& o,
-                          const SubstructureParameters& p) {
+                          const SubstructureParameters& p, bool noise = false) {
   const double fs = rec.sampleRate, df = fs / static_cast<double>(o.nfft);
   const Eigen::Index n = o.samples, first = std::llround(o.skipSeconds * fs), no = rec.internal.rows(), nc = 3 + no;
   const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(o.bandLowHz / df)),
@@ -97,8 +132,10 @@ double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRe
   Eigen::VectorXd ms(no);
   for (Eigen::Index i = 0; i < no; ++i) ms[i] = rec.internal.row(i).segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
   double sum = 0.0;
+  const Eigen::MatrixXd N = noise ? noiseLevels(rec, o) : Eigen::MatrixXd::Zero(o.nfft / 2 + 1, nc);
   for (Eigen::Index k = kLo; k <= kHi; ++k) {
-    const Eigen::MatrixXcd& Sk = S[static_cast<size_t>(k - a)];
+    Eigen::MatrixXcd Sk = S[static_cast<size_t>(k - a)];
+    for (Eigen::Index c = 0; c < nc; ++c) Sk(c, c) -= N(k, c);
     const Eigen::MatrixXcd& Tk = T[static_cast<size_t>(k - kLo)];
     const Eigen::MatrixXcd sim = Tk * Sk.topLeftCorner(3, 3) * Tk.adjoint();
     for (Eigen::Index j = 0; j < no; ++j)
@@ -139,6 +176,38 @@ TEST(ObjectiveReference, FrequencyDomainFitnessEqualsTheStraightforwardEq41) {
     std::cout << "[eq 4.1] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref << "\n";
     EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
     // The residual vector behind the Ceres polish sums to the same.
+    EXPECT_NEAR(obj.residuals(p).sum(), ref, 1e-11 * ref);
+  }
+}
+
+TEST(ObjectiveReference, NoiseCompensatedFrequencyDomainFitnessEqualsTheStraightforwardEq41) {
+  // Noise taken off: T (S_aa - N_a) T^H against S_yy - N_y, with N from the record's
+  // quantisation steps (the gyro's grows as omega^2) and from a second stretch of it. That
+  // stretch is driven too, so N is far from a noise floor: this checks the arithmetic; the
+  // physics is QuantisationFloor.*.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  SyntheticRecordOptions so;
+  so.seed = 13;
+  so.samples = 8192;
+  so.noisePercent = 5.0;
+  SubstructureRecord rec = synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so);
+  rec.quantisationStep.resize(5);
+  for (Eigen::Index ch = 0; ch < 5; ++ch) {
+    const Eigen::VectorXd x = ch < 3 ? rec.interface.row(ch).transpose() : rec.internal.row(ch - 3).transpose();
+    rec.quantisationStep[ch] = 0.05 * std::sqrt(x.squaredNorm() / static_cast<double>(x.size()));
+  }
+  rec.quantisationStep[2] /= 2 * std::numbers::pi * 300.0;  // a step of angular velocity
+  rec.gyroDifferentiated = true;
+  ObjectiveOptions o;
+  o.noiseBeginSeconds = 4096 / rec.sampleRate;
+  o.noiseEndSeconds = 8192 / rec.sampleRate;
+  const FrequencyDomainObjective obj(model, rec, o);
+  for (const SubstructureParameters& p : parameterSets()) {
+    const double ref = frequencyDomainSum(model, rec, o, p, true), fast = 1.0 / obj.fitness(p) - o.c;
+    std::cout << "[eq 4.1, noise off] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref
+              << " (without compensation " << frequencyDomainSum(model, rec, o, p) << ")\n";
+    EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
     EXPECT_NEAR(obj.residuals(p).sum(), ref, 1e-11 * ref);
   }
 }

@@ -1,0 +1,93 @@
+// Issue 6, trap 3: the frequency domain takes each channel's noise off in expectation, here
+// the quantisation floor of an 8-bit scope. Checked against the same record before
+// quantisation: the compensated spectra of a coarsely quantised record (the measured
+// outputs, and the model's T S_aa T^H driven by the quantised interface) must come close to
+// the unquantised ones, where the uncompensated ones visibly do not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "core/dsp/differentiate.h"
+#include "core/dsp/fft.h"
+#include "ident_fixture.h"
+
+using namespace spud;
+using namespace spud::ident;
+using spud::test::lab;
+
+namespace {
+
+Eigen::VectorXd quantised(const Eigen::VectorXd& x, double step) {
+  return (x / step).array().round().matrix() * step;
+}
+
+double rms(const Eigen::VectorXd& x) { return std::sqrt(x.squaredNorm() / static_cast<double>(x.size())); }
+
+// The angular velocity whose spectral derivative is x (the record's angular acceleration):
+// x / (i omega) on a zero-padded spectrum, DC removed.
+Eigen::VectorXd integrated(const Eigen::VectorXd& x, double fs) {
+  const Eigen::Index n = x.size(), nfft = 4 * n;
+  Eigen::VectorXcd X = dsp::rfft(x, nfft);
+  X[0] = 0.0;
+  for (Eigen::Index k = 1; k < X.size(); ++k)
+    X[k] /= std::complex<double>(0.0, 2 * std::numbers::pi * fs * static_cast<double>(k) / static_cast<double>(nfft));
+  return dsp::irfft(X, nfft).head(n);
+}
+
+// A recording of `clean` by a scope whose steps are 1/`codesPerRms` of each channel's RMS;
+// the gyro (interface channel 2) records angular velocity and is differentiated afterwards.
+SubstructureRecord recordedBy8BitScope(const SubstructureRecord& clean, double codesPerRms) {
+  SubstructureRecord r = clean;
+  r.quantisationStep.resize(3 + clean.internal.rows());
+  for (Eigen::Index c = 0; c < 3; ++c) {
+    const Eigen::VectorXd recorded = c == 2 ? integrated(clean.interface.row(2).transpose(), clean.sampleRate)
+                                            : Eigen::VectorXd(clean.interface.row(c).transpose());
+    const double step = rms(recorded) / codesPerRms;
+    const Eigen::VectorXd q = quantised(recorded, step);
+    r.interface.row(c) = (c == 2 ? dsp::spectralDerivative(q, clean.sampleRate) : q).transpose();
+    r.quantisationStep[c] = step;
+  }
+  r.gyroDifferentiated = true;
+  for (Eigen::Index i = 0; i < clean.internal.rows(); ++i) {
+    const double step = rms(clean.internal.row(i).transpose()) / codesPerRms;
+    r.internal.row(i) = quantised(clean.internal.row(i).transpose(), step).transpose();
+    r.quantisationStep[3 + i] = step;
+  }
+  return r;
+}
+
+// In-band mean of a/b - 1 over all rows.
+double meanExcess(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a.array() / b.array()).mean() - 1.0; }
+
+}  // namespace
+
+TEST(QuantisationFloor, CompensatedSpectraComeCloseToTheUnquantisedRecords) {
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord clean = c.record(4);
+  // 8 codes per RMS: the trace spans some +-30 codes, an 8-bit scope's coarse setting.
+  const SubstructureRecord scope = recordedBy8BitScope(clean, 8.0);
+  ObjectiveOptions o;
+  const FrequencyDomainObjective reference(model, clean, o), compensated(model, scope, o);
+  o.compensateNoise = false;
+  const FrequencyDomainObjective plain(model, scope, o);
+
+  // In-band mean excess over the unquantised record. Near the substructure mode the
+  // interface moves little and |T| is large, so the interface's floor dominates there.
+  const double outPlain = meanExcess(plain.measuredPsd(), reference.measuredPsd()),
+               outComp = meanExcess(compensated.measuredPsd(), reference.measuredPsd());
+  const double inPlain = meanExcess(plain.simulatedPsd(c.truth), reference.simulatedPsd(c.truth)),
+               inComp = meanExcess(compensated.simulatedPsd(c.truth), reference.simulatedPsd(c.truth));
+  std::cout << "[quantisation] in-band excess of the outputs' PSD " << outPlain << " -> " << outComp
+            << ", of the interface-driven PSD " << inPlain << " -> " << inComp << "\n";
+  EXPECT_GT(outPlain, 0.05);  // the floor is visible without compensation
+  EXPECT_GT(inPlain, 1.0);
+  EXPECT_LT(std::abs(outComp), 0.15 * outPlain);
+  EXPECT_LT(std::abs(inComp), 0.5 * inPlain);
+  // A record without steps (the synthetic one) has nothing taken off.
+  ObjectiveOptions off;
+  off.compensateNoise = false;
+  EXPECT_EQ(FrequencyDomainObjective(model, clean, off).fitness(c.truth), reference.fitness(c.truth));
+}
