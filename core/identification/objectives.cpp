@@ -266,9 +266,8 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   Eigen::MatrixXcd X(b - a + 1, nc);
   for (const SubstructureRecord* r : records) {
     auto channel = [&](Eigen::Index c, Eigen::Index s) -> Eigen::VectorXd {
-      if (c < 3) return r->interface.row(c).segment(s, opt.segment).transpose();
-      if (c < 3 + no) return r->internal.row(c - 3).segment(s, opt.segment).transpose();
-      return r->force.segment(s, opt.segment);
+      if (c < 3 + no) return channelRow(*r, c).segment(s, opt.segment).transpose();
+      return r->force.segment(s, opt.segment);  // the instrument
     };
     for (Eigen::Index s = first; s + opt.segment <= n; s += opt.segment / 2, ++segments) {
       for (Eigen::Index c = 0; c < nc; ++c) X.col(c) = dsp::rfft(channel(c, s).cwiseProduct(w), opt.nfft).segment(a, b - a + 1);

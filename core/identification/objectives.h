@@ -69,7 +69,8 @@ class TimeDomainObjective {
 };
 
 // Frequency domain, eq. 4.1: fitness = 1 / (c + sum over band lines and j <= k of
-// |S_jk^meas - S_jk^sim| / sqrt(E[a_j^2] E[a_k^2])), S^sim = T S_aa^meas T^H (eq. 2.31).
+// |S_jk^meas - S_jk^sim| / sqrt(E[a_j^2] E[a_k^2])), S^sim = T S_aa^meas T^H (eq. 2.31), less the
+// interface noise term T N_a T^H and against S^meas less N_y when noise is compensated.
 // The thesis normalises by E[a_j a_k]; its square-root form here cannot vanish for an
 // uncorrelated pair.
 class FrequencyDomainObjective {

@@ -1,6 +1,7 @@
 // session.json <-> Session (../shared/spec/session-v1.md).
 #include <filesystem>
 #include <map>
+#include <tuple>
 
 #include "core/session/json_fields.h"
 #include "core/session/session.h"
@@ -84,26 +85,23 @@ IdentificationSpec parseIdentification(const json& id, const RigSpec& rig, const
       spec.unknowns.push_back(b);
     }
   }
-  const json& band = jsonf::require(id, "band_hz", source, p);
-  if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
-    jsonf::fail(source, p + ".band_hz", "expected [low, high] in Hz");
-  spec.bandLowHz = band[0].get<double>();
-  spec.bandHighHz = band[1].get<double>();
-  if (!(spec.bandLowHz >= 0.0 && spec.bandHighHz > spec.bandLowHz))
-    jsonf::fail(source, p + ".band_hz", "expected 0 <= low < high");
+  // [a, b] with 0 <= a < b, or a failure naming the field.
+  auto orderedPair = [&](const json& v, const std::string& field, const char* shape, const char* order) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) jsonf::fail(source, field, shape);
+    const std::pair<double, double> out{v[0].get<double>(), v[1].get<double>()};
+    if (!(out.first >= 0.0 && out.second > out.first)) jsonf::fail(source, field, order);
+    return out;
+  };
+  std::tie(spec.bandLowHz, spec.bandHighHz) = orderedPair(jsonf::require(id, "band_hz", source, p), p + ".band_hz",
+                                                          "expected [low, high] in Hz", "expected 0 <= low < high");
   spec.samples = jsonf::integer(id, "samples", 4096, source, p);
   if (spec.samples < 16) jsonf::fail(source, p + ".samples", "at least 16 samples are needed");
   spec.skipSeconds = jsonf::number(id, "skip_seconds", 0.0, source, p);
   if (spec.skipSeconds < 0.0) jsonf::fail(source, p + ".skip_seconds", "must not be negative");
-  if (id.contains("noise_window_s")) {
-    const json& nw = id["noise_window_s"];
-    if (!nw.is_array() || nw.size() != 2 || !nw[0].is_number() || !nw[1].is_number())
-      jsonf::fail(source, p + ".noise_window_s", "expected [begin, end] in seconds from the record's first sample");
-    spec.noiseBeginSeconds = nw[0].get<double>();
-    spec.noiseEndSeconds = nw[1].get<double>();
-    if (!(spec.noiseBeginSeconds >= 0.0 && spec.noiseEndSeconds > spec.noiseBeginSeconds))
-      jsonf::fail(source, p + ".noise_window_s", "expected 0 <= begin < end");
-  }
+  if (id.contains("noise_window_s"))
+    std::tie(spec.noiseBeginSeconds, spec.noiseEndSeconds) =
+        orderedPair(id["noise_window_s"], p + ".noise_window_s", "expected [begin, end] in seconds from the record's first sample",
+                    "expected 0 <= begin < end");
   return spec;
 }
 

@@ -172,13 +172,17 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   std::vector<acq::LoadedRecord> pooled;
   std::string pooledLabel;  // as identifyRecords labels the pooled result
   for (size_t i : chosen) pooledLabel += (pooledLabel.empty() ? "" : "+") + s.dynamicTests[i].label;
+  auto load = [&](size_t i) {
+    acq::LoadedRecord l = setup.load(i);
+    for (const std::string& w : l.warnings) {
+      warnings.push_back(w);
+      err << "warning: " << w << "\n";
+    }
+    return l;
+  };
   for (size_t i : chosen) {
     if (pool) {
-      pooled.push_back(setup.load(i));
-      for (const std::string& w : pooled.back().warnings) {
-        warnings.push_back(w);
-        err << "warning: " << w << "\n";
-      }
+      pooled.push_back(load(i));
       if (i != chosen.back()) continue;
     }
     if (const auto it = done.find(pool ? pooledLabel : s.dynamicTests[i].label); it != done.end()) {
@@ -189,13 +193,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
       continue;
     }
-    if (!pool) {
-      pooled.assign(1, setup.load(i));
-      for (const std::string& w : pooled.back().warnings) {
-        warnings.push_back(w);
-        err << "warning: " << w << "\n";
-      }
-    }
+    if (!pool) pooled.assign(1, load(i));
     std::vector<const ident::SubstructureRecord*> recs;
     json files = json::array(), resolution = json::object();
     for (const acq::LoadedRecord& l : pooled) {
