@@ -78,7 +78,7 @@ ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t i
     r.internal.row(static_cast<Eigen::Index>(i)) = row(find(plan.internal[i]).values).transpose();
   r.quantisationStep.resize(3 + r.internal.rows());
   for (Eigen::Index c = 0; c < r.quantisationStep.size(); ++c)
-    r.quantisationStep[c] = dsp::quantisationStep(c < 3 ? r.interface.row(c).transpose() : r.internal.row(c - 3).transpose());
+    r.quantisationStep[c] = dsp::quantisationStep(ident::channelRow(r, c).transpose());
   if (plan.gyro) r.interface.row(2) = dsp::spectralDerivative(r.interface.row(2).transpose(), r.sampleRate).transpose();
   r.gyroDifferentiated = plan.gyro;
   if (plan.force >= 0) r.force = row(find(plan.force).values);

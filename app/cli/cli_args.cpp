@@ -1,5 +1,6 @@
 #include "app/cli/cli_args.h"
 
+#include <cerrno>
 #include <cstdlib>
 
 namespace spud::cli {
@@ -51,6 +52,21 @@ double CliArgs::number(const std::string& name, double fallback) const {
   const double d = std::strtod(v->c_str(), &end);
   if (end == v->c_str() || *end != '\0') throw UsageError{"--" + name + " expects a number, got '" + *v + "'"};
   return d;
+}
+
+std::optional<std::pair<double, double>> CliArgs::numberPair(const std::string& name, const std::string& shape) const {
+  const auto v = option(name);
+  if (!v) return std::nullopt;
+  const auto comma = v->find(',');
+  if (comma == std::string::npos) throw UsageError{"--" + name + " expects " + shape + ", got '" + *v + "'"};
+  auto parse = [&](const std::string& text) {
+    char* end = nullptr;
+    errno = 0;
+    const double d = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || errno == ERANGE) throw UsageError{"--" + name + " expects a number, got '" + text + "'"};
+    return d;
+  };
+  return std::pair{parse(v->substr(0, comma)), parse(v->substr(comma + 1))};
 }
 
 long CliArgs::integer(const std::string& name, long fallback) const {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spud::cli {
@@ -22,6 +23,9 @@ class CliArgs {
   std::string option(const std::string& name, const std::string& fallback) const;
   double number(const std::string& name, double fallback) const;
   long integer(const std::string& name, long fallback) const;
+  // --NAME A,B as two numbers (a band, a time window); `shape` says what is expected, e.g.
+  // "LOW,HIGH in Hz". Absent: nullopt.
+  std::optional<std::pair<double, double>> numberPair(const std::string& name, const std::string& shape) const;
 
  private:
   std::vector<std::string> positionals_;

@@ -29,13 +29,17 @@ SubstructureParameters fromGenes(const double* u, const SubstructureParameters& 
 
 // A domain's objective over the records fitted together: one pooled frequency-domain
 // objective, or each record's time-domain objective, their residuals one after the other.
+// The *AtGenes forms take the GA's genes (fromGenes over `unk`, the rest from `start`).
 struct Objectives {
   std::vector<std::unique_ptr<TimeDomainObjective>> time;
   std::unique_ptr<FrequencyDomainObjective> frequency;
   double c = 0.0;  // eq. 3.5's constant
+  const SubstructureParameters& start;
+  const std::vector<Unknown>& unk;
 
-  Objectives(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records, const IdentifyOptions& opt)
-      : c(opt.objective.c) {
+  Objectives(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records, const IdentifyOptions& opt,
+             const SubstructureParameters& start, const std::vector<Unknown>& unk)
+      : c(opt.objective.c), start(start), unk(unk) {
     if (opt.domain == Domain::Frequency) {
       frequency = std::make_unique<FrequencyDomainObjective>(model, records, opt.objective);
       return;
@@ -58,6 +62,8 @@ struct Objectives {
     if (time.size() == 1) return time.front()->fitness(p);
     return 1.0 / (c + residuals(p).squaredNorm());
   }
+  Eigen::VectorXd residualsAtGenes(const Eigen::Ref<const Eigen::VectorXd>& g) const { return residuals(fromGenes(g.data(), start, unk)); }
+  double fitnessAtGenes(const Eigen::VectorXd& g) const { return fitness(fromGenes(g.data(), start, unk)); }
 };
 
 // d r / d u by differences of `h` in gene units that stay inside [0, 1]: central inside,
@@ -80,18 +86,16 @@ Eigen::MatrixXd boundedJacobian(const Residuals& residuals, const Eigen::VectorX
 // The residuals behind the fitness as a Ceres cost over the genes, with boundedJacobian.
 class BoundedResidualCost : public ceres::CostFunction {
  public:
-  BoundedResidualCost(const Objectives& objectives, const SubstructureParameters& start, const std::vector<Unknown>& unk,
-                      int residualCount)
-      : objectives_(objectives), start_(start), unk_(unk) {
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(unk.size()));
+  BoundedResidualCost(const Objectives& objectives, int residualCount) : objectives_(objectives) {
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(objectives.unk.size()));
     set_num_residuals(residualCount);
   }
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
-    const Eigen::Index d = static_cast<Eigen::Index>(unk_.size()), m = num_residuals();
+    const Eigen::Index d = static_cast<Eigen::Index>(objectives_.unk.size()), m = num_residuals();
     const Eigen::Map<const Eigen::VectorXd> u(params[0], d);
-    auto at = [&](const Eigen::VectorXd& g) { return objectives_.residuals(fromGenes(g.data(), start_, unk_)); };
+    auto at = [&](const Eigen::VectorXd& g) { return objectives_.residualsAtGenes(g); };
     try {
-      Eigen::Map<Eigen::VectorXd>(residuals, m) = at(u);
+      Eigen::Map<Eigen::VectorXd>(residuals, m) = objectives_.residualsAtGenes(u);
       if (jacobians && jacobians[0])
         Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], m, d) =
             boundedJacobian(at, u, m, kPolishStep);
@@ -104,8 +108,6 @@ class BoundedResidualCost : public ceres::CostFunction {
  private:
   static constexpr double kPolishStep = 1e-6;  // gene units: 1e-6 of each unknown's search range
   const Objectives& objectives_;
-  SubstructureParameters start_;
-  std::vector<Unknown> unk_;
 };
 
 // "support_kr = 550 N m/rad, alpha = 0.5 1/s, beta = 2e-06 s": the values a message names.
@@ -160,16 +162,26 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
   return identifyRecords(model, {&rec}, start, unk, opt, progress);
 }
 
+std::string jointLabel(const std::vector<std::string>& labels) {
+  std::string out;
+  for (const std::string& l : labels) {
+    if (!out.empty()) out += "+";
+    out += l;
+  }
+  return out;
+}
+
 RecordIdentification identifyRecords(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
                                      const SubstructureParameters& start, const std::vector<Unknown>& unk,
                                      const IdentifyOptions& opt, const ProgressFn& progress) {
   validateUnknowns(unk);
   if (records.empty()) throw InputError("identification", "no record to identify");
-  std::string label;
-  for (const SubstructureRecord* r : records) label += (label.empty() ? "" : "+") + r->label;
-  const Objectives objectives(model, records, opt);
+  std::vector<std::string> labels;
+  for (const SubstructureRecord* r : records) labels.push_back(r->label);
+  const std::string label = jointLabel(labels);
+  const Objectives objectives(model, records, opt, start, unk);
   const Eigen::Index d = static_cast<Eigen::Index>(unk.size());
-  const FitnessFn fitness = [&](const Eigen::VectorXd& u) { return objectives.fitness(fromGenes(u.data(), start, unk)); };
+  const FitnessFn fitness = [&](const Eigen::VectorXd& u) { return objectives.fitnessAtGenes(u); };
   Limits unit{Eigen::VectorXd::Zero(d), Eigen::VectorXd::Ones(d)};
   // Earlier results as genes; the GA clips them into each run's limits.
   std::vector<Eigen::VectorXd> seeds;
@@ -204,8 +216,8 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
 
   // Local refinement and standard errors.
   if (opt.polish && !ga.cancelled) {
-    const Eigen::Index m = objectives.residuals(fromGenes(u.data(), start, unk)).size();
-    auto* cost = new BoundedResidualCost(objectives, start, unk, static_cast<int>(m));
+    const Eigen::Index m = objectives.residualsAtGenes(u).size();
+    auto* cost = new BoundedResidualCost(objectives, static_cast<int>(m));
     ceres::Problem problem;
     problem.AddResidualBlock(cost, nullptr, u.data());
     for (int i = 0; i < d; ++i) {
@@ -244,9 +256,8 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
   const Eigen::VectorXd r0 = objectives.residuals(out.parameters);
   if (!r0.allFinite())
     throw NumericalError(label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
-  const Eigen::MatrixXd J = boundedJacobian(
-      [&](const Eigen::VectorXd& g) { return objectives.residuals(fromGenes(g.data(), start, unk)); }, u, r0.size(),
-      1e-4);
+  const Eigen::MatrixXd J =
+      boundedJacobian([&](const Eigen::VectorXd& g) { return objectives.residualsAtGenes(g); }, u, r0.size(), 1e-4);
   const double band = opt.objective.bandHighHz - opt.objective.bandLowHz;
   const double independent = objectives.frequency ? static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines)
                                                   : static_cast<double>(r0.size()) * band / (records.front()->sampleRate / 2.0);

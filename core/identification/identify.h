@@ -62,9 +62,11 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
 
 // One parameter set for several records of the same substructure, fitted together: the
 // frequency domain pools their spectra (FrequencyDomainObjective's pooled form), the time
-// domain sums their eq. 3.5 terms. The result's label joins the records' labels with "+".
+// domain sums their eq. 3.5 terms. The result's label is jointLabel of the records' labels.
 // Against errors in variables (issue 6, trap 3): the interface spectra's estimation error,
 // which the resonance of T amplifies, falls with the number of segments averaged.
+// The label of records identified together: theirs joined by "+" ("F1+F2").
+std::string jointLabel(const std::vector<std::string>& labels);
 RecordIdentification identifyRecords(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
                                      const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
                                      const IdentifyOptions& opt, const ProgressFn& progress = {});

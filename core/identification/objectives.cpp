@@ -56,11 +56,6 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
   return f;
 }
 
-// Channel c of a record: the interface's three, then the internal outputs.
-Eigen::Ref<const Eigen::RowVectorXd> channelRow(const SubstructureRecord& r, Eigen::Index c) {
-  return c < 3 ? r.interface.row(c) : r.internal.row(c - 3);
-}
-
 // A record's noise PSD on the band lines kLo..kLo+L-1 (lines x channels, interface 3 then
 // internal): per line the larger of the quantisation floor and the quiet window's Welch PSD
 // (Hann segments `w` with 50% overlap, zero-padded to nfft, averaged over +-half the

@@ -20,6 +20,12 @@ struct SubstructureRecord {
   bool gyroDifferentiated = false;
 };
 
+// Channel c of a record, as the spectra order them: the interface's three, then the
+// internal outputs. A strided view of the row, no copy.
+inline Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>> channelRow(const SubstructureRecord& r, Eigen::Index c) {
+  return c < 3 ? r.interface.row(c) : r.internal.row(c - 3);
+}
+
 // Throws InputError naming `where` if the record cannot be used: mismatched lengths,
 // fewer than `samples`, non-finite samples.
 void validateRecord(const SubstructureRecord& r, Eigen::Index samples, const std::string& where);

@@ -132,14 +132,7 @@ json sessionManifest(const VlabCase& c) {
   for (int i = 0; i < c.impact.records; ++i) imp.push_back({{"record", "impact/hit" + twoDigits(i + 1) + ".csv"}, {"channels", c.impact.channels}});
   j["impact_tests"] = imp;
   if (c.session.identification) {
-    const IdentificationSpec& id = *c.session.identification;
-    json unk = json::object();
-    for (const UnknownBounds& u : id.unknowns) unk[u.name] = {{"min", u.min}, {"max", u.max}};
-    j["identification"] = {{"substructure", {{"leg", id.substructure.leg}, {"interface_height", id.substructure.interfaceHeight}}},
-                           {"unknowns", unk},
-                           {"band_hz", {id.bandLowHz, id.bandHighHz}},
-                           {"samples", id.samples},
-                           {"skip_seconds", id.skipSeconds}};
+    IdentificationSpec id = *c.session.identification;
     // The shaker records' quiet end, for the frequency domain's noise floor: from 1.5 s after
     // the drive (5 decay times of the in-band leg modes, zeta ~0.2% near 280 Hz) to the end,
     // written when it holds two spectral segments of 2048 samples.
@@ -148,8 +141,9 @@ json sessionManifest(const VlabCase& c) {
       const double driveEnd = c.shaker.pretrigger + static_cast<double>(acq::recordSamples(o)) / o.sampleRateHz;
       const double begin = std::ceil((driveEnd + 1.5) * 1000.0) / 1000.0,
                    end = static_cast<double>(c.scope.points) / c.scope.shakerRateHz;
-      if (end - begin >= 2 * 2048 / c.scope.shakerRateHz) j["identification"]["noise_window_s"] = {begin, end};
+      if (end - begin >= 2 * 2048 / c.scope.shakerRateHz) id.noiseBeginSeconds = begin, id.noiseEndSeconds = end;
     }
+    j["identification"] = identificationToJson(id);
   }
   json dyn = json::array();
   for (int i = 0; i < c.shaker.records; ++i)

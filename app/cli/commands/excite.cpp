@@ -20,20 +20,6 @@ using spud::cli::CliArgs;
 using spud::cli::UsageError;
 namespace acq = spud::acq;
 
-double parseNumber(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || errno == ERANGE) throw UsageError{what + " expects a number, got '" + text + "'"};
-  return v;
-}
-
-acq::Band parseBand(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) throw UsageError{"--band expects LOW,HIGH in Hz (e.g. 0,1000), got '" + text + "'"};
-  return {parseNumber(text.substr(0, comma), "--band"), parseNumber(text.substr(comma + 1), "--band")};
-}
-
 std::uint64_t parseSeed(const std::string& text) {
   char* end = nullptr;
   errno = 0;
@@ -46,7 +32,7 @@ std::uint64_t parseSeed(const std::string& text) {
 acq::ExcitationOptions optionsFrom(const CliArgs& a) {
   acq::ExcitationOptions o;
   if (auto t = a.option("type")) o.type = acq::parseSignalType(*t);
-  if (auto b = a.option("band")) o.band = parseBand(*b);
+  if (const auto b = a.numberPair("band", "LOW,HIGH in Hz (e.g. 0,1000)")) o.band = {b->first, b->second};
   o.sampleRateHz = a.number("rate", o.sampleRateHz);
   if (a.option("samples") && a.option("duration")) throw UsageError{"give --samples or --duration, not both"};
   if (a.option("samples")) o.samples = a.integer("samples", o.samples);

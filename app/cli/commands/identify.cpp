@@ -2,7 +2,6 @@
 // fixity (and Rayleigh damping) from the session's shaker records, record by record, in
 // the time or the frequency domain (issue 6).
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -10,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -91,16 +91,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const std::string compensation = args.option("noise-compensation", "on");
   if (compensation != "on" && compensation != "off") throw UsageError{"--noise-compensation must be on or off"};
   opt.objective.compensateNoise = compensation == "on";
-  if (const auto nw = args.option("noise-window")) {
-    const std::size_t comma = nw->find(',');
-    char* end = nullptr;
-    const double b = std::strtod(nw->c_str(), &end);
-    const bool first = comma != std::string::npos && end == nw->c_str() + comma;
-    const double e = first ? std::strtod(nw->c_str() + comma + 1, &end) : 0.0;
-    if (!first || *end != '\0' || !(b >= 0.0 && e > b))
-      throw UsageError{"--noise-window: expected BEGIN,END in seconds from the record's first sample, 0 <= BEGIN < END"};
-    opt.objective.noiseBeginSeconds = b;
-    opt.objective.noiseEndSeconds = e;
+  if (const auto nw = args.numberPair("noise-window", "BEGIN,END in seconds from the record's first sample")) {
+    if (!(nw->first >= 0.0 && nw->second > nw->first)) throw UsageError{"--noise-window: expected 0 <= BEGIN < END"};
+    std::tie(opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds) = *nw;
   }
   opt.ga.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   opt.ga.runs = static_cast<int>(args.integer("runs", opt.ga.runs));
@@ -170,8 +163,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   // spectra pooled in the frequency domain; it is one "record" of the output.
   const bool pool = args.flag("pool");
   std::vector<acq::LoadedRecord> pooled;
-  std::string pooledLabel;  // as identifyRecords labels the pooled result
-  for (size_t i : chosen) pooledLabel += (pooledLabel.empty() ? "" : "+") + s.dynamicTests[i].label;
+  std::vector<std::string> chosenLabels;
+  for (size_t i : chosen) chosenLabels.push_back(s.dynamicTests[i].label);
+  const std::string pooledLabel = ident::jointLabel(chosenLabels);  // as identifyRecords labels the pooled result
   auto load = [&](size_t i) {
     acq::LoadedRecord l = setup.load(i);
     for (const std::string& w : l.warnings) {
