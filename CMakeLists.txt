@@ -59,6 +59,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 find_package(Ceres REQUIRED)
+find_package(Pagmo REQUIRED)
 find_package(Threads REQUIRED)
 
 # Where the bundled resources live, for the tests and the uninstalled executables.

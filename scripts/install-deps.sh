@@ -2,7 +2,7 @@
 # Installs the Debian packages SpudLab builds against, if any is missing.
 # Safe to run repeatedly; does nothing when everything is present.
 set -euo pipefail
-pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libfftw3-dev libsndfile1-dev libceres-dev
+pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libfftw3-dev libsndfile1-dev libceres-dev libpagmo-dev
       qt6-base-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
       clang libclang-rt-14-dev llvm)  # scripts/reliability.sh: libFuzzer, ASan/UBSan runtimes, llvm-symbolizer
 missing=()

@@ -193,7 +193,7 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
     }
     seeds.push_back(g);
   }
-  const GaResult ga = ssrmSearch(fitness, unit, opt.ga, progress, seeds);
+  const GaResult ga = globalSearch(opt.optimizer, fitness, unit, opt.ga, progress, seeds);
   RecordIdentification out;
   out.label = label;
   out.evaluations = ga.evaluations;

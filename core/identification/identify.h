@@ -1,5 +1,6 @@
 #pragma once
-// Identification of one record and of a set of records: SSRM/iGAMAS global search on the
+// Identification of one record and of a set of records: a global search (SSRM over iGAMAS, or
+// pagmo's CMA-ES or DE for comparison) on the
 // chosen domain's fitness, then a Ceres Levenberg-Marquardt polish on the residual vector
 // behind it, standard errors from the Jacobian at the optimum, identifiability flags and
 // bound hits; over records, the study's two error measures.
@@ -7,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/identification/ga/igamas.h"
+#include "core/identification/ga/global_search.h"
 #include "core/identification/objectives.h"
 
 namespace spud::ident {
@@ -21,6 +22,7 @@ struct Unknown {
 
 struct IdentifyOptions {
   Domain domain = Domain::Time;
+  Optimizer optimizer = Optimizer::Ssrm;  // the global search (ga/global_search.h)
   GaOptions ga;
   ObjectiveOptions objective;
   bool polish = true;

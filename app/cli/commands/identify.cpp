@@ -65,7 +65,14 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const std::string domain = args.option("domain", "time");
   if (domain != "time" && domain != "frequency") throw UsageError{"--domain must be time or frequency"};
   const std::string optimizer = args.option("optimizer", "ssrm");
-  if (optimizer != "ssrm") throw UsageError{"--optimizer: only ssrm (SSRM over iGAMAS) is available"};
+  ident::Optimizer search = ident::Optimizer::Ssrm;
+  try {
+    search = ident::optimizerFromName(optimizer);
+  } catch (const InputError& e) {
+    throw UsageError{std::string("--") + e.what()};
+  }
+  const std::string polish = args.option("polish", "on");
+  if (polish != "on" && polish != "off") throw UsageError{"--polish must be on or off"};
 
   // Everything is checked before any computation.
   const acq::SessionIdentification setup(s);
@@ -95,6 +102,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     if (!(nw->first >= 0.0 && nw->second > nw->first)) throw UsageError{"--noise-window: expected 0 <= BEGIN < END"};
     std::tie(opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds) = *nw;
   }
+  opt.optimizer = search;
+  // --polish off: the global search's best as it is (the optimiser comparison's measure).
+  opt.polish = polish == "on";
   opt.ga.seed = static_cast<std::uint64_t>(args.integer("seed", 1));
   opt.ga.runs = static_cast<int>(args.integer("runs", opt.ga.runs));
   opt.ga.generations = static_cast<int>(args.integer("generations", opt.ga.generations));
@@ -130,6 +140,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                       {"undamaged", undamagedHash},
                       {"domain", domain},
                       {"optimizer", optimizer},
+                      {"polish", opt.polish},
                       {"seed", opt.ga.seed},
                       {"runs", opt.ga.runs},
                       {"generations", opt.ga.generations},
@@ -228,7 +239,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     saveCheckpoint();
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
-  json doc{{"domain", domain}, {"optimizer", optimizer}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
+  json doc{{"domain", domain}, {"optimizer", optimizer}, {"polish", opt.polish}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
            {"summary", {{"support_kr", {{"mean", sum.mean}, {"std", sum.std}, {"reference", sum.reference},
                                           {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
            {"warnings", warnings}};
@@ -265,10 +276,10 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
-     "identify SESSION [--domain time|frequency] [--optimizer ssrm] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--instrument force] [--pool] [--noise-compensation on|off] [--noise-window BEGIN,END] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
+     "identify SESSION [--domain time|frequency] [--optimizer ssrm|cmaes|de] [--seed S] [--jobs J] [--records F1,F2] "
+     "[--runs N] [--generations N] [--polish on|off] [--instrument force] [--pool] [--noise-compensation on|off] [--noise-window BEGIN,END] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
      {"json", "progress", "pool"},
-     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "instrument", "noise-compensation", "noise-window", "checkpoint", "undamaged"},
+     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "polish", "instrument", "noise-compensation", "noise-window", "checkpoint", "undamaged"},
      &runIdentify});
 
 }  // namespace
