@@ -15,6 +15,7 @@
 
 #include "acquisition/substructure/session_identification.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/commands/identify_document.h"
 #include "app/cli/commands/session_source.h"
 #include "core/identification/identify.h"
 #include "core/util/atomic_file.h"
@@ -26,10 +27,6 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-json paramsJson(const ident::SubstructureParameters& p) {
-  return {{"support_kr", p.supportKr}, {"alpha", p.alpha}, {"beta", p.beta}};
-}
 
 // The mean identified parameters of an earlier `identify --json` document, `text`, read
 // from `file`.
@@ -82,7 +79,22 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     std::stringstream in(*list);
     for (std::string item; std::getline(in, item, ',');) wanted.insert(item);
   }
-  const std::vector<size_t> chosen = setup.recordIndices(wanted);
+  std::vector<size_t> chosen = setup.recordIndices(wanted);
+  // --shard K/N: this job's share of the chosen records; `merge` joins the N documents.
+  const std::optional<Shard> shard = shardOption(args);
+  json batch = json::array();  // the labels of the whole batch, in order, for `merge`
+  if (shard) {
+    if (args.flag("pool")) throw UsageError{"--shard splits a batch of records; a --pool fit is one identification"};
+    for (size_t i : chosen) batch.push_back(s.dynamicTests[i].label);
+    const std::vector<size_t> mine = shard->positions(chosen.size());
+    if (mine.empty())
+      throw UsageError{"--shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) + ": only " +
+                       std::to_string(chosen.size()) + " records are chosen, so this shard has none; use at most " +
+                       std::to_string(chosen.size()) + " shards"};
+    std::vector<size_t> part;
+    for (size_t p : mine) part.push_back(chosen[p]);
+    chosen = part;
+  }
 
   const ident::SubstructureParameters start = setup.start();
   ident::IdentifyOptions opt = setup.options(domain == "time" ? ident::Domain::Time : ident::Domain::Frequency);
@@ -136,11 +148,10 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     undamagedHash = contentHashHex(text);
     opt.startFrom = {undamaged};
   }
-  const json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
+  json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
                       {"undamaged", undamagedHash},
                       {"domain", domain},
                       {"optimizer", optimizer},
-                      {"polish", opt.polish},
                       {"seed", opt.ga.seed},
                       {"runs", opt.ga.runs},
                       {"generations", opt.ga.generations},
@@ -151,6 +162,10 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
                                              ? json{opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds}
                                              : json()},
                       {"unknowns", unk}};
+  // Keys that older checkpoints lack are added only when not at their default, so a
+  // checkpoint written before they existed still resumes.
+  if (!opt.polish) settings["polish"] = false;
+  if (shard) settings["shard"] = {shard->index, shard->count};
   std::map<std::string, json> done;
   if (checkpoint && fs::exists(*checkpoint)) {
     json c;
@@ -231,7 +246,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
       err << "warning: " << w << "\n";
     }
     krs.push_back(r.parameters.supportKr);
-    records.push_back({{"label", r.label}, {"record", pool ? files : files[0]}, {"parameters", paramsJson(r.parameters)},
+    records.push_back({{"label", r.label}, {"record", pool ? files : files[0]}, {"parameters", parametersJson(r.parameters)},
                        {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
                        {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
                        {"polished", r.polished}, {"polish_message", r.polishMessage}, {"warnings", r.warnings},
@@ -240,22 +255,19 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
   json doc{{"domain", domain}, {"optimizer", optimizer}, {"polish", opt.polish}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
-           {"summary", {{"support_kr", {{"mean", sum.mean}, {"std", sum.std}, {"reference", sum.reference},
-                                          {"mean_error_pct", sum.meanErrorPct}, {"error_of_mean_pct", sum.errorOfMeanPct}}}}},
-           {"warnings", warnings}};
+           {"summary", summaryJson(sum)}, {"warnings", warnings}};
   // How the frequency domain treated the noise (the time domain takes none off).
   doc["noise_compensation"] = {{"on", domain == "frequency" && opt.objective.compensateNoise && !opt.objective.instrumentalVariable},
                                {"window_s", settings["noise_window_s"]}};
   doc["pooled"] = pool;
   if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};
+  if (shard) doc["shard"] = {{"index", shard->index}, {"count", shard->count}, {"of", batch}};
   std::optional<ident::DamageSummary> damage;
   if (undamagedFile) {
     damage = ident::damageIndex(krs, undamaged.supportKr);
-    json perRecord = json::object();
-    for (size_t i = 0; i < records.size(); ++i) perRecord[records[i]["label"].get<std::string>()] = damage->perRecord[i];
-    doc["damage"] = {{"file", *undamagedFile},
-                     {"undamaged", paramsJson(undamaged)},
-                     {"support_kr", {{"per_record", perRecord}, {"mean", damage->mean}, {"std", damage->std}}}};
+    std::vector<std::string> labels;
+    for (const json& r : records) labels.push_back(r["label"].get<std::string>());
+    doc["damage"] = damageJson(*undamagedFile, undamaged, *damage, labels);
   }
   doc["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.flag("json")) {
@@ -277,9 +289,9 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
 const bool registered = registerCommand(
     {"identify", "identify the support fixity from shaker records (time or frequency domain)",
      "identify SESSION [--domain time|frequency] [--optimizer ssrm|cmaes|de] [--seed S] [--jobs J] [--records F1,F2] "
-     "[--runs N] [--generations N] [--polish on|off] [--instrument force] [--pool] [--noise-compensation on|off] [--noise-window BEGIN,END] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--progress] [--json]",
+     "[--runs N] [--generations N] [--polish on|off] [--instrument force] [--pool] [--noise-compensation on|off] [--noise-window BEGIN,END] [--checkpoint FILE] [--undamaged IDENTIFY.json] [--shard K/N] [--progress] [--json]",
      {"json", "progress", "pool"},
-     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "polish", "instrument", "noise-compensation", "noise-window", "checkpoint", "undamaged"},
+     {"domain", "optimizer", "seed", "jobs", "records", "runs", "generations", "polish", "instrument", "noise-compensation", "noise-window", "checkpoint", "undamaged", "shard"},
      &runIdentify});
 
 }  // namespace
