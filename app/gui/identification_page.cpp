@@ -81,6 +81,14 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   bandHigh_ = band(500.0);
   bandLow_->setToolTip(tr("Lower edge of the band fitted (both domains)"));
   bandHigh_->setToolTip(tr("Upper edge of the band fitted (both domains)"));
+  optimizer_ = new QComboBox;
+  optimizer_->setObjectName("identificationOptimizer");
+  // The item data is the name `spudlab-cli identify --optimizer` takes.
+  optimizer_->addItem(tr("SSRM over iGAMAS (the thesis)"), "ssrm");
+  optimizer_->addItem(tr("CMA-ES (pagmo)"), "cmaes");
+  optimizer_->addItem(tr("Differential evolution (pagmo)"), "de");
+  optimizer_->setToolTip(tr("The global search. The library optimisers get the same budget (runs x generations of 30) and "
+                            "may stop earlier once converged; they evaluate one individual at a time"));
   runs_ = spin(1, 100, 15, tr("SSRM runs of iGAMAS per record (the study: 15)"));
   generations_ = spin(1, 1000, 100, tr("Generations per run (the study: 100; 30 individuals each)"));
   seed_ = spin(0, 1 << 30, 1, tr("Seed of the genetic search: the same seed gives the same numbers"));
@@ -118,6 +126,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   pl->addLayout(bandRow);
   auto* budget = new QGroupBox(tr("Search"));
   auto* form = new QFormLayout(budget);
+  form->addRow(tr("Optimizer"), optimizer_);
   form->addRow(tr("Runs"), runs_);
   form->addRow(tr("Generations"), generations_);
   form->addRow(tr("Seed"), seed_);
@@ -323,6 +332,7 @@ IdentificationSettings IdentificationPage::settings() const {
   s.frequency = frequency_->isChecked();
   for (int i = 0; i < records_->count(); ++i)
     if (records_->item(i)->checkState() == Qt::Checked) s.records.push_back(records_->item(i)->text().toStdString());
+  s.optimizer = ident::optimizerFromName(optimizer_->currentData().toString().toStdString());
   s.runs = runs_->value();
   s.generations = generations_->value();
   s.seed = static_cast<unsigned long long>(seed_->value());
@@ -338,6 +348,7 @@ void IdentificationPage::setSettings(const IdentificationSettings& s) {
     const bool on = s.records.empty() || std::find(s.records.begin(), s.records.end(), label) != s.records.end();
     records_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
   }
+  optimizer_->setCurrentIndex(std::max(0, optimizer_->findData(QString::fromLatin1(ident::optimizerName(s.optimizer)))));
   runs_->setValue(s.runs);
   generations_->setValue(s.generations);
   seed_->setValue(static_cast<int>(s.seed));

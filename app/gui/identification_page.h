@@ -7,6 +7,7 @@
 // simulated with the current best), redrawn at 10 Hz. Cancel stops within one generation
 // and keeps the records already finished. The results table gives each record's values
 // with standard errors and bound hits, and per domain the study's two error measures.
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QWidget>
 #include <map>
@@ -86,6 +87,7 @@ class IdentificationPage : public QWidget {
   QDoubleSpinBox *bandLow_, *bandHigh_;
   std::map<std::string, std::pair<double, double>> lastBounds_;  // bounds of an unknown switched off
   bool loadingProblem_ = false;
+  QComboBox* optimizer_;
   QSpinBox *runs_, *generations_, *seed_, *jobs_;
   QPushButton *run_, *cancel_;
   QProgressBar* progress_;

@@ -123,6 +123,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
   std::map<std::size_t, acq::LoadedRecord> loaded;  // each record imported once for both domains
   for (const auto& [domain, domainName] : domains) {
     ident::IdentifyOptions opt = setup.options(domain);
+    opt.optimizer = st.optimizer;
     opt.ga.runs = st.runs;
     opt.ga.generations = st.generations;
     opt.ga.seed = st.seed;
@@ -142,7 +143,8 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
       plot::IdentificationHistory header;
       header.record = QString("%1, %2 domain").arg(label, domainName);
       for (const ident::Unknown& u : unknowns) header.unknowns.push_back(QString("%1 (%2)").arg(QString::fromStdString(u.name), QString::fromLatin1(ident::unknownUnit(u.name))));
-      header.generationsPerRun = st.generations;
+      // The library optimisers make one run of runs x generations generations.
+      header.generationsPerRun = st.optimizer == ident::Optimizer::Ssrm ? st.generations : perRecord;
       progress.beginRecord(header);
       const OverlayMaker overlay(setup.model(), rec, opt, header.record);
       progress.setStage(QString("%1: searching").arg(header.record), before / total);
@@ -165,7 +167,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
           s.lo.push_back(u.min + g.limits.lo[i] * (u.max - u.min));
           s.hi.push_back(u.min + g.limits.hi[i] * (u.max - u.min));
         }
-        const long done = before + static_cast<long>(g.run - 1) * st.generations + g.generation;
+        const long done = before + static_cast<long>(g.run - 1) * header.generationsPerRun + g.generation;
         progress.addGeneration(std::move(s), done / total);
         if (entered - lastOverlay > std::chrono::milliseconds(500)) {
           lastOverlay = entered;

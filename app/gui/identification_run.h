@@ -22,7 +22,8 @@ namespace spud::gui {
 struct IdentificationSettings {
   bool time = true, frequency = true;
   std::vector<std::string> records;  // labels; empty: all
-  int runs = 15, generations = 100;
+  ident::Optimizer optimizer = ident::Optimizer::Ssrm;
+  int runs = 15, generations = 100;  // SSRM's budget; the library optimisers get runs x generations generations
   unsigned long long seed = 1;
   int jobs = 1;
 };

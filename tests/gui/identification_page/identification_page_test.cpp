@@ -5,6 +5,7 @@
 // the search less than 5% (posting on the worker, drawing on the GUI thread); a session without an identification block cannot start.
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QComboBox>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -89,6 +90,39 @@ class IdentificationPageTest : public QObject {
     QCOMPARE(shown.result.evaluations, direct.evaluations);
     QCOMPARE(page.resultsTable()->item(0, 2)->text(), QString::number(direct.parameters.supportKr, 'f', 1));
     QCOMPARE(shown.reference, 550.0);  // the demo rig's static support_kr
+  }
+
+  void theOptimizerChoiceReachesTheCore() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    auto* combo = page.findChild<QComboBox*>("identificationOptimizer");
+    QVERIFY(combo != nullptr);
+    QCOMPARE(combo->count(), 3);
+    QCOMPARE(page.settings().optimizer, spud::ident::Optimizer::Ssrm);  // the thesis's method by default
+    IdentificationSettings s;
+    s.time = false;
+    s.records = {"F2"};
+    s.optimizer = spud::ident::Optimizer::Cmaes;
+    s.runs = 1;
+    s.generations = 20;
+    s.jobs = 1;
+    page.setSettings(s);
+    QCOMPARE(combo->currentData().toString(), QString("cmaes"));
+    QCOMPARE(page.settings().optimizer, spud::ident::Optimizer::Cmaes);
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(60000));
+    QCOMPARE(ended.takeFirst().at(0).toBool(), true);
+    const spud::acq::SessionIdentification setup(spud::readSession(demo().toStdString()));
+    spud::ident::IdentifyOptions opt = setup.options(spud::ident::Domain::Frequency);
+    opt.optimizer = spud::ident::Optimizer::Cmaes;
+    opt.ga.runs = 1, opt.ga.generations = 20, opt.ga.seed = 1, opt.ga.threads = 1;
+    const auto direct = spud::ident::identifyRecord(setup.model(), setup.load(setup.recordIndices({"F2"})[0]).record,
+                                                    setup.start(), setup.unknowns(), opt);
+    QCOMPARE(page.results().at(0).result.parameters.supportKr, direct.parameters.supportKr);
+    QCOMPARE(page.results().at(0).result.evaluations, direct.evaluations);
+    QCOMPARE(page.generationsReceived(), direct.evaluations / 30 - 1);  // one report per generation after the first population
   }
 
   void studyBudgetRunCancelsWithinASecondAndNeverBlocksTheGui() {
