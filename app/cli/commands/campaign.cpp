@@ -172,7 +172,7 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
     const fs::path checkpoint = reportDir / "checkpoints" / (name + ".json");
     std::vector<std::string> a{"identify", folder, "--domain", domain, "--seed", seed, "--jobs", jobs, "--checkpoint", checkpoint.string()};
     a.insert(a.end(), pass.begin(), pass.end());
-    for (const char* o : {"generations", "runs"})
+    for (const char* o : {"generations", "runs", "optimizer"})
       if (const auto v = args.option(o)) a.insert(a.end(), {std::string("--") + o, *v});
     steps.push_back(runStep(name, a, err));
     std::error_code ec;
@@ -196,7 +196,7 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
                                 {"content_hash", contentHashHex(readFile(s.folder / "session.json"))}}},
                    {"software_version", SPUDLAB_VERSION},
                    {"started_utc", utcNow()},
-                   {"options", {{"seed", std::stoll(seed)}, {"jobs", std::stoll(jobs)}}},
+                   {"options", {{"seed", std::stoll(seed)}, {"jobs", std::stoll(jobs)}, {"optimizer", args.option("optimizer", "ssrm")}}},
                    {"steps", steps},
                    {"ok", ok}};
   doc["summary"] = {{"sentence", sentence(doc)}};
@@ -257,9 +257,9 @@ int runCampaign(const CliArgs& args, std::ostream& out, std::ostream& err) {
 
 const bool registered = registerCommand(
     {"campaign", "the whole chain on a session (static, impact, calibration, identification, diagnosis) and its report",
-     "campaign SESSION --report OUT_DIR [--seed S] [--jobs J] [--records F1,F2,...] [--generations N] [--runs N]\n"
+     "campaign SESSION --report OUT_DIR [--seed S] [--jobs J] [--records F1,F2,...] [--generations N] [--runs N] [--optimizer ssrm|cmaes|de]\n"
      "       [--effects all|name,...] [--folds K] [--json]",
-     {"json"}, {"report", "seed", "jobs", "records", "generations", "runs", "effects", "folds"}, &runCampaign});
+     {"json"}, {"report", "seed", "jobs", "records", "generations", "runs", "optimizer", "effects", "folds"}, &runCampaign});
 
 }  // namespace
 }  // namespace spud::cli
