@@ -60,16 +60,7 @@ struct Objectives {
   double fitness(const SubstructureParameters& p) const {
     if (frequency) return frequency->fitness(p);
     if (time.size() == 1) return time.front()->fitness(p);
-    double sum = 0.0;
-    for (const auto& t : time) sum += t->cost(p);
-    return 1.0 / (c + sum);
-  }
-  // Whether the fitness is 1 / (c + the residuals' sum of squares), which Levenberg-
-  // Marquardt can refine: not for the noise-compensated time domain.
-  bool leastSquares() const {
-    for (const auto& t : time)
-      if (t->compensatesNoise()) return false;
-    return true;
+    return 1.0 / (c + residuals(p).squaredNorm());
   }
   Eigen::VectorXd residualsAtGenes(const Eigen::Ref<const Eigen::VectorXd>& g) const { return residuals(fromGenes(g.data(), start, unk)); }
   double fitnessAtGenes(const Eigen::VectorXd& g) const { return fitness(fromGenes(g.data(), start, unk)); }
@@ -224,9 +215,7 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
   }
 
   // Local refinement and standard errors.
-  if (opt.polish && !ga.cancelled && !objectives.leastSquares())
-    out.polishMessage = "no least-squares refinement: the noise-compensated time-domain cost is not a sum of squares";
-  if (opt.polish && !ga.cancelled && objectives.leastSquares()) {
+  if (opt.polish && !ga.cancelled) {
     const Eigen::Index m = objectives.residualsAtGenes(u).size();
     auto* cost = new BoundedResidualCost(objectives, static_cast<int>(m));
     ceres::Problem problem;

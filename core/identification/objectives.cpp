@@ -175,14 +175,6 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   if (measured_.rows() != model.outputCount())
     throw InputError(rec.label, "the record has " + std::to_string(measured_.rows()) + " internal channels, the model " +
                                     std::to_string(model.outputCount()));
-  if (opt.compensateTimeDomainNoise) {
-    // The same floors as the frequency domain's, on this objective's grid.
-    ObjectiveOptions grid = opt;
-    grid.nfft = nfft_;
-    const Eigen::MatrixXd G =
-        noiseFloor(rec, grid, dsp::makeWindow(dsp::Window::Hann, std::min(opt.segment, nfft_)), kLo_, kHi_ - kLo_ + 1).leftCols(3);
-    if (G.maxCoeff() > 0.0) noiseIn_ = G * (df * static_cast<double>(last_ - first_));
-  }
 }
 
 Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const {
@@ -196,10 +188,6 @@ Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const 
 Eigen::MatrixXd TimeDomainObjective::simulated(const SubstructureParameters& p) const {
   Eigen::MatrixXd Tre, Tim;
   transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
-  return simulate(Tre, Tim);
-}
-
-Eigen::MatrixXd TimeDomainObjective::simulate(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim) const {
   // Per output: spectrum -> time, cut to the record's length, then the band filter
   // (forward, lines outside the band removed, back), on one aligned workspace.
   dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
@@ -229,38 +217,9 @@ Eigen::VectorXd TimeDomainObjective::residuals(const SubstructureParameters& p) 
   return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());
 }
 
-double TimeDomainObjective::noiseEnergy(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim) const {
-  if (!compensatesNoise()) return 0.0;
-  double e = 0.0;
-  for (Eigen::Index i = 0; i < measured_.rows(); ++i) {
-    double ei = 0.0;
-    for (int c = 0; c < 3; ++c)  // Tre/Tim row k - 1 is line k
-      ei += (Tre.col(i * 3 + c).segment(kLo_ - 1, noiseIn_.rows()).array().square() +
-             Tim.col(i * 3 + c).segment(kLo_ - 1, noiseIn_.rows()).array().square())
-                .matrix()
-                .dot(noiseIn_.col(c));
-    e += ei * scale_[i] * scale_[i];
-  }
-  return e;
+double TimeDomainObjective::fitness(const SubstructureParameters& p) const {
+  return 1.0 / (opt_.c + residuals(p).squaredNorm());
 }
-
-double TimeDomainObjective::expectedNoiseEnergy(const SubstructureParameters& p) const {
-  Eigen::MatrixXd Tre, Tim;
-  transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
-  return noiseEnergy(Tre, Tim);
-}
-
-double TimeDomainObjective::cost(const SubstructureParameters& p) const {
-  Eigen::MatrixXd Tre, Tim;
-  transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
-  const Eigen::MatrixXd sim = simulate(Tre, Tim);
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < sim.rows(); ++i) sum += (measured_.row(i) - sim.row(i)).squaredNorm() * scale_[i] * scale_[i];
-  if (!compensatesNoise()) return sum;
-  return std::max(sum - noiseEnergy(Tre, Tim), 1e-3 * sum);
-}
-
-double TimeDomainObjective::fitness(const SubstructureParameters& p) const { return 1.0 / (opt_.c + cost(p)); }
 
 FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec,
                                                    const ObjectiveOptions& opt)

@@ -37,12 +37,6 @@ struct ObjectiveOptions {
   // and, when a quiet window is given, its PSD there, smoothed over noiseSmoothingHz. Assumes
   // each channel's noise is its own (independent sensors and scope channels) and stationary.
   bool compensateNoise = true;
-  // Time domain, against the same errors in variables: TimeDomainObjective takes the noise
-  // energy's expectation off eq. 3.5's sum, from the same floors. Off by default: it trades
-  // the bias for variance, and on one record's 1.8 s the variance wins (virtual-lab study at
-  // 5% noise: kr mean error 3.3% -> 14.7%); summed over ten pooled records it halves the
-  // bias of the plain pooled fit. `identify --pool` turns it on in the time domain.
-  bool compensateTimeDomainNoise = false;
   // A stretch of each record with the shaker off, [noiseBeginSeconds, noiseEndSeconds) from
   // the record's first sample (as skip_seconds); none while noiseEndSeconds <= noiseBeginSeconds.
   double noiseBeginSeconds = 0.0, noiseEndSeconds = 0.0;
@@ -52,33 +46,18 @@ struct ObjectiveOptions {
 
 // Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
 // with both signals passed through the same band filter.
-// With ObjectiveOptions::compensateTimeDomainNoise, the sum's expected share of the interface noise is
-// taken off (errors in variables, trap 3). The simulation from the measured inputs x + n
-// carries L T n, whose expected energy over the fitted samples,
-//   E_i = n_fit * sum_c sum_(band lines) |T_ic|^2 G_c df   (G_c: one-sided noise PSD),
-// grows with |T| and is what a plain fit answers with more damping. The cost is then
-// sum_i (sum_j r_ij^2 - E_i) / E[(a_i^meas)^2], held above 1e-3 of the plain sum. It is no
-// longer a sum of squares: identify skips the least-squares polish on it.
 class TimeDomainObjective {
  public:
   TimeDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
   // Residual vector (a^meas - a^sim) / sqrt(E[(a^meas)^2]) over outputs and used samples.
   Eigen::VectorXd residuals(const SubstructureParameters& p) const;
-  // The sum of the squared residuals, less the expected noise energy when compensated.
-  double cost(const SubstructureParameters& p) const;
-  double fitness(const SubstructureParameters& p) const;  // 1 / (c + cost)
-  // The expected interface-noise energy in the normalised squared residuals at p (0
-  // without compensation, or when the record knows no noise floor).
-  double expectedNoiseEnergy(const SubstructureParameters& p) const;
-  bool compensatesNoise() const { return noiseIn_.size() > 0; }
+  double fitness(const SubstructureParameters& p) const;
   // Band-filtered measured and simulated outputs over the fitted samples (for plots).
   Eigen::MatrixXd measured() const { return measured_; }
   Eigen::MatrixXd simulated(const SubstructureParameters& p) const;
 
  private:
   Eigen::VectorXd bandFilter(const Eigen::VectorXd& x) const;
-  Eigen::MatrixXd simulate(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim) const;
-  double noiseEnergy(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim) const;
 
   const ReducedSubstructure& model_;
   ObjectiveOptions opt_;
@@ -87,7 +66,6 @@ class TimeDomainObjective {
   Eigen::MatrixXd inputRe_, inputIm_;  // interface spectra, lines x 3
   Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
   Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
-  Eigen::MatrixXd noiseIn_;         // band lines x 3: G_c df n_fit (empty: no compensation)
 };
 
 // Frequency domain, eq. 4.1: fitness = 1 / (c + sum over band lines and j <= k of

@@ -104,15 +104,12 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
     opt.objective.instrumentalVariable = true;
   }
-  // Noise compensation (ObjectiveOptions::compensateNoise, ::compensateTimeDomainNoise): on
-  // unless --noise-compensation off; --noise-window BEGIN,END sets or overrides the
-  // session's identification.noise_window_s.
+  // Frequency-domain noise compensation (ObjectiveOptions::compensateNoise): on unless
+  // --noise-compensation off; --noise-window BEGIN,END sets or overrides the session's
+  // identification.noise_window_s.
   const std::string compensation = args.option("noise-compensation", "on");
   if (compensation != "on" && compensation != "off") throw UsageError{"--noise-compensation must be on or off"};
   opt.objective.compensateNoise = compensation == "on";
-  // The time domain's compensation only where it helps: summed over pooled records
-  // (ObjectiveOptions::compensateTimeDomainNoise).
-  opt.objective.compensateTimeDomainNoise = compensation == "on" && args.flag("pool");
   if (const auto nw = args.numberPair("noise-window", "BEGIN,END in seconds from the record's first sample")) {
     if (!(nw->first >= 0.0 && nw->second > nw->first)) throw UsageError{"--noise-window: expected 0 <= BEGIN < END"};
     std::tie(opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds) = *nw;
@@ -259,11 +256,8 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
   json doc{{"domain", domain}, {"optimizer", optimizer}, {"polish", opt.polish}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
            {"summary", summaryJson(sum)}, {"warnings", warnings}};
-  // Whether the fit took the noise off: the frequency domain's PSD form, the time domain's
-  // pooled form.
-  const bool compensated = domain == "frequency" ? opt.objective.compensateNoise && !opt.objective.instrumentalVariable
-                                                 : opt.objective.compensateTimeDomainNoise;
-  doc["noise_compensation"] = {{"on", compensated},
+  // How the frequency domain treated the noise (the time domain takes none off).
+  doc["noise_compensation"] = {{"on", domain == "frequency" && opt.objective.compensateNoise && !opt.objective.instrumentalVariable},
                                {"window_s", settings["noise_window_s"]}};
   doc["pooled"] = pool;
   if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};
