@@ -79,6 +79,21 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   };
   bandLow_ = band(200.0);
   bandHigh_ = band(500.0);
+  auto seconds = [](const QString& tip) {
+    auto* b = new QDoubleSpinBox;
+    b->setRange(0.0, 1e4);
+    b->setDecimals(3);
+    b->setSingleStep(0.1);
+    b->setSuffix(" s");
+    b->setToolTip(tip);
+    return b;
+  };
+  const QString quietTip = tr("A stretch of every record with the shaker off (from the record's first sample): the frequency domain "
+                              "measures each channel's noise there and takes it off. The same begin and end: none");
+  quietBegin_ = seconds(quietTip);
+  quietBegin_->setObjectName("quietWindowBegin");
+  quietEnd_ = seconds(quietTip);
+  quietEnd_->setObjectName("quietWindowEnd");
   bandLow_->setToolTip(tr("Lower edge of the band fitted (both domains)"));
   bandHigh_->setToolTip(tr("Upper edge of the band fitted (both domains)"));
   optimizer_ = new QComboBox;
@@ -89,6 +104,10 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   optimizer_->addItem(tr("Differential evolution (pagmo)"), "de");
   optimizer_->setToolTip(tr("The global search. The library optimisers get the same budget (runs x generations of 30) and "
                             "may stop earlier once converged; they evaluate one individual at a time"));
+  pool_ = new QCheckBox(tr("Fit the records together"));
+  pool_->setObjectName("identificationPool");
+  pool_->setToolTip(tr("One support_kr for all chosen records: the frequency domain averages their spectra (about the time of "
+                       "one record's fit), the time domain sums their eq. 3.5 terms"));
   runs_ = spin(1, 100, 15, tr("SSRM runs of iGAMAS per record (the study: 15)"));
   generations_ = spin(1, 1000, 100, tr("Generations per run (the study: 100; 30 individuals each)"));
   seed_ = spin(0, 1 << 30, 1, tr("Seed of the genetic search: the same seed gives the same numbers"));
@@ -124,9 +143,16 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   bandRow->addWidget(new QLabel(tr("to")));
   bandRow->addWidget(bandHigh_);
   pl->addLayout(bandRow);
+  auto* quietRow = new QHBoxLayout;
+  quietRow->addWidget(new QLabel(tr("Quiet")));
+  quietRow->addWidget(quietBegin_);
+  quietRow->addWidget(new QLabel(tr("to")));
+  quietRow->addWidget(quietEnd_);
+  pl->addLayout(quietRow);
   auto* budget = new QGroupBox(tr("Search"));
   auto* form = new QFormLayout(budget);
   form->addRow(tr("Optimizer"), optimizer_);
+  form->addRow(pool_);
   form->addRow(tr("Runs"), runs_);
   form->addRow(tr("Generations"), generations_);
   form->addRow(tr("Seed"), seed_);
@@ -201,6 +227,10 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
     connect(b, &QDoubleSpinBox::editingFinished, this, [this] {
       if (!loadingProblem_) setBand(bandLow_->value(), bandHigh_->value());
     });
+  for (QDoubleSpinBox* b : {quietBegin_, quietEnd_})
+    connect(b, &QDoubleSpinBox::editingFinished, this, [this] {
+      if (!loadingProblem_) setNoiseWindow(quietBegin_->value(), quietEnd_->value());
+    });
   connect(job_, &BackgroundJob::finished, this, [this] { endRun(true, tr("Identification finished.")); });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) { endRun(false, m); });
   reloadRecords();
@@ -231,8 +261,7 @@ void IdentificationPage::reloadProblem() {
   const Session& s = doc_->session();
   const bool has = s.identification.has_value();
   unknowns_->setEnabled(has);
-  bandLow_->setEnabled(has);
-  bandHigh_->setEnabled(has);
+  for (QDoubleSpinBox* b : {bandLow_, bandHigh_, quietBegin_, quietEnd_}) b->setEnabled(has);
   unknowns_->setRowCount(has ? static_cast<int>(std::size(kUnknownNames)) : 0);
   if (has) {
     for (int r = 0; r < unknowns_->rowCount(); ++r) {
@@ -251,6 +280,8 @@ void IdentificationPage::reloadProblem() {
     }
     bandLow_->setValue(s.identification->bandLowHz);
     bandHigh_->setValue(s.identification->bandHighHz);
+    quietBegin_->setValue(s.identification->noiseBeginSeconds);
+    quietEnd_->setValue(s.identification->noiseEndSeconds);
   }
   loadingProblem_ = false;
 }
@@ -294,6 +325,16 @@ bool IdentificationPage::setBand(double lowHz, double highHz) {
   return applyProblem(id, tr("Identification band %1-%2 Hz").arg(lowHz).arg(highHz));
 }
 
+bool IdentificationPage::setNoiseWindow(double begin, double end) {
+  if (!doc_->session().identification) return false;
+  IdentificationSpec id = *doc_->session().identification;
+  if (end <= begin) begin = end = 0.0;  // none
+  if (id.noiseBeginSeconds == begin && id.noiseEndSeconds == end) return true;
+  id.noiseBeginSeconds = begin;
+  id.noiseEndSeconds = end;
+  return applyProblem(id, id.hasNoiseWindow() ? tr("Quiet window %1-%2 s").arg(begin).arg(end) : tr("No quiet window"));
+}
+
 void IdentificationPage::onProblemCellChanged(int row, int) {
   if (loadingProblem_ || row < 0 || row >= unknowns_->rowCount()) return;
   bool okMin = false, okMax = false;
@@ -333,6 +374,7 @@ IdentificationSettings IdentificationPage::settings() const {
   for (int i = 0; i < records_->count(); ++i)
     if (records_->item(i)->checkState() == Qt::Checked) s.records.push_back(records_->item(i)->text().toStdString());
   s.optimizer = ident::optimizerFromName(optimizer_->currentData().toString().toStdString());
+  s.pool = pool_->isChecked();
   s.runs = runs_->value();
   s.generations = generations_->value();
   s.seed = static_cast<unsigned long long>(seed_->value());
@@ -348,6 +390,7 @@ void IdentificationPage::setSettings(const IdentificationSettings& s) {
     const bool on = s.records.empty() || std::find(s.records.begin(), s.records.end(), label) != s.records.end();
     records_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
   }
+  pool_->setChecked(s.pool);
   optimizer_->setCurrentIndex(std::max(0, optimizer_->findData(QString::fromLatin1(ident::optimizerName(s.optimizer)))));
   runs_->setValue(s.runs);
   generations_->setValue(s.generations);

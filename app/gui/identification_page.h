@@ -41,6 +41,8 @@ class IdentificationPage : public QWidget {
   // a refused one leaves the status line naming the field.
   bool setUnknown(const std::string& name, bool searched, double min, double max);
   bool setBand(double lowHz, double highHz);
+  // identification.noise_window_s (begin = end: none), an undoable session edit.
+  bool setNoiseWindow(double beginSeconds, double endSeconds);
 
   // Settings as the form holds them; setSettings fills the form (tests, quick checks).
   IdentificationSettings settings() const;
@@ -84,7 +86,8 @@ class IdentificationPage : public QWidget {
   QCheckBox *time_, *frequency_;
   QListWidget* records_;
   QTableWidget* unknowns_;
-  QDoubleSpinBox *bandLow_, *bandHigh_;
+  QDoubleSpinBox *bandLow_, *bandHigh_, *quietBegin_, *quietEnd_;
+  QCheckBox* pool_;
   std::map<std::string, std::pair<double, double>> lastBounds_;  // bounds of an unknown switched off
   bool loadingProblem_ = false;
   QComboBox* optimizer_;

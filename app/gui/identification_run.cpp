@@ -117,8 +117,13 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
   const std::vector<std::size_t> chosen = setup.recordIndices({st.records.begin(), st.records.end()});
   const std::vector<ident::Unknown>& unknowns = setup.unknowns();
 
+  // What one identification fits: each chosen record, or all of them together.
+  std::vector<std::vector<std::size_t>> groups;
+  if (st.pool) groups.push_back(chosen);
+  else
+    for (std::size_t index : chosen) groups.push_back({index});
   const long perRecord = static_cast<long>(st.runs) * st.generations;
-  const double total = static_cast<double>(perRecord) * static_cast<double>(chosen.size() * domains.size());
+  const double total = static_cast<double>(perRecord) * static_cast<double>(groups.size() * domains.size());
   long before = 0;  // generations of the records already done
   std::map<std::size_t, acq::LoadedRecord> loaded;  // each record imported once for both domains
   for (const auto& [domain, domainName] : domains) {
@@ -129,16 +134,22 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
     opt.ga.seed = st.seed;
     opt.ga.threads = st.jobs;
     if (const std::string e = opt.ga.validate(); !e.empty()) throw InputError("Identification", e);
-    for (std::size_t index : chosen) {
+    for (const std::vector<std::size_t>& group : groups) {
       if (cancelled()) return;
-      const QString label = QString::fromStdString(session.dynamicTests[index].label);
+      std::vector<std::string> labels;
+      for (std::size_t index : group) labels.push_back(session.dynamicTests[index].label);
+      const QString label = QString::fromStdString(ident::jointLabel(labels));
       progress.setStage(QString("%1, %2 domain: importing").arg(label, domainName), before / total);
-      auto it = loaded.find(index);
-      if (it == loaded.end()) {
-        it = loaded.emplace(index, setup.load(index)).first;
-        for (const std::string& w : it->second.warnings) progress.addWarning(QString::fromStdString(w));
+      std::vector<const ident::SubstructureRecord*> recs;
+      for (std::size_t index : group) {
+        auto it = loaded.find(index);
+        if (it == loaded.end()) {
+          it = loaded.emplace(index, setup.load(index)).first;
+          for (const std::string& w : it->second.warnings) progress.addWarning(QString::fromStdString(w));
+        }
+        recs.push_back(&it->second.record);
       }
-      const ident::SubstructureRecord& rec = it->second.record;
+      const ident::SubstructureRecord& rec = *recs.front();  // the overlay shows the first
 
       plot::IdentificationHistory header;
       header.record = QString("%1, %2 domain").arg(label, domainName);
@@ -180,7 +191,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
         posting += std::chrono::duration<double>(Clock::now() - entered).count();
         return !cancelled();
       };
-      const ident::RecordIdentification r = ident::identifyRecord(setup.model(), rec, setup.start(), unknowns, opt, onGeneration);
+      const ident::RecordIdentification r = ident::identifyRecords(setup.model(), recs, setup.start(), unknowns, opt, onGeneration);
       if (r.cancelled || cancelled()) return;
       for (const std::string& w : r.warnings) progress.addWarning(QString::fromStdString(w));
       progress.setOverlay(overlay.make(r.parameters));

@@ -22,6 +22,7 @@ namespace spud::gui {
 struct IdentificationSettings {
   bool time = true, frequency = true;
   std::vector<std::string> records;  // labels; empty: all
+  bool pool = false;                 // the chosen records fitted together, one result per domain (identifyRecords)
   ident::Optimizer optimizer = ident::Optimizer::Ssrm;
   int runs = 15, generations = 100;  // SSRM's budget; the library optimisers get runs x generations generations
   unsigned long long seed = 1;

@@ -6,6 +6,8 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QComboBox>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -123,6 +125,48 @@ class IdentificationPageTest : public QObject {
     QCOMPARE(page.results().at(0).result.parameters.supportKr, direct.parameters.supportKr);
     QCOMPARE(page.results().at(0).result.evaluations, direct.evaluations);
     QCOMPARE(page.generationsReceived(), direct.evaluations / 30 - 1);  // one report per generation after the first population
+  }
+
+  void pooledRecordsAndTheQuietWindowReachTheCore() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    // The quiet window is an undoable session edit; the demo has [2.624, 5.0].
+    auto* begin = page.findChild<QDoubleSpinBox*>("quietWindowBegin");
+    QVERIFY(begin != nullptr);
+    QCOMPARE(begin->value(), 2.624);
+    QVERIFY(page.setNoiseWindow(2.7, 4.9));
+    QCOMPARE(doc.session().identification->noiseBeginSeconds, 2.7);
+    QCOMPARE(doc.session().identification->noiseEndSeconds, 4.9);
+    QCOMPARE(begin->value(), 2.7);  // the page follows the edit
+    QVERIFY(page.setNoiseWindow(3.0, 3.0));  // the same begin and end: none
+    QVERIFY(!doc.session().identification->hasNoiseWindow());
+    doc.undoStack()->undo();
+    QCOMPARE(doc.session().identification->noiseEndSeconds, 4.9);
+
+    IdentificationSettings s;
+    s.time = false;
+    s.records = {"F1", "F3"};
+    s.pool = true;
+    s.runs = 1;
+    s.generations = 8;
+    s.jobs = 1;
+    page.setSettings(s);
+    QVERIFY(page.findChild<QCheckBox*>("identificationPool")->isChecked());
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(60000));
+    QCOMPARE(ended.takeFirst().at(0).toBool(), true);
+    QCOMPARE(page.resultsTable()->rowCount(), 1);
+    QCOMPARE(page.resultsTable()->item(0, 0)->text(), QString("F1+F3"));
+    // The same fit straight through the core, on the edited session.
+    const spud::acq::SessionIdentification setup(doc.session());
+    spud::ident::IdentifyOptions opt = setup.options(spud::ident::Domain::Frequency);
+    QCOMPARE(opt.objective.noiseBeginSeconds, 2.7);
+    opt.ga.runs = 1, opt.ga.generations = 8, opt.ga.seed = 1, opt.ga.threads = 1;
+    const auto f1 = setup.load(setup.recordIndices({"F1"})[0]), f3 = setup.load(setup.recordIndices({"F3"})[0]);
+    const auto direct = spud::ident::identifyRecords(setup.model(), {&f1.record, &f3.record}, setup.start(), setup.unknowns(), opt);
+    QCOMPARE(page.results().at(0).result.parameters.supportKr, direct.parameters.supportKr);
   }
 
   void studyBudgetRunCancelsWithinASecondAndNeverBlocksTheGui() {
