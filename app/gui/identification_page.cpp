@@ -134,7 +134,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   auto* dl = new QVBoxLayout(domains);
   dl->addWidget(time_);
   dl->addWidget(frequency_);
-  auto* problem = new QGroupBox(tr("Unknowns and band (saved with the session)"));
+  auto* problem = new QGroupBox(tr("Unknowns, band, quiet window (saved)"));
   auto* pl = new QVBoxLayout(problem);
   pl->addWidget(unknowns_);
   auto* bandRow = new QHBoxLayout;
