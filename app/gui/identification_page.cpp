@@ -137,18 +137,17 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   auto* problem = new QGroupBox(tr("Unknowns, band, quiet window (saved)"));
   auto* pl = new QVBoxLayout(problem);
   pl->addWidget(unknowns_);
-  auto* bandRow = new QHBoxLayout;
-  bandRow->addWidget(new QLabel(tr("Band")));
-  bandRow->addWidget(bandLow_);
-  bandRow->addWidget(new QLabel(tr("to")));
-  bandRow->addWidget(bandHigh_);
-  pl->addLayout(bandRow);
-  auto* quietRow = new QHBoxLayout;
-  quietRow->addWidget(new QLabel(tr("Quiet")));
-  quietRow->addWidget(quietBegin_);
-  quietRow->addWidget(new QLabel(tr("to")));
-  quietRow->addWidget(quietEnd_);
-  pl->addLayout(quietRow);
+  // "Band [low] to [high]", "Quiet [begin] to [end]".
+  auto rangeRow = [this](const QString& name, QWidget* from, QWidget* to) {
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(name));
+    row->addWidget(from);
+    row->addWidget(new QLabel(tr("to")));
+    row->addWidget(to);
+    return row;
+  };
+  pl->addLayout(rangeRow(tr("Band"), bandLow_, bandHigh_));
+  pl->addLayout(rangeRow(tr("Quiet"), quietBegin_, quietEnd_));
   auto* budget = new QGroupBox(tr("Search"));
   auto* form = new QFormLayout(budget);
   form->addRow(tr("Optimizer"), optimizer_);

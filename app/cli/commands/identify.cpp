@@ -149,19 +149,19 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     opt.startFrom = {undamaged};
   }
   json settings{{"session_hash", contentHashHex(readFile(s.folder / "session.json"))},
-                      {"undamaged", undamagedHash},
-                      {"domain", domain},
-                      {"optimizer", optimizer},
-                      {"seed", opt.ga.seed},
-                      {"runs", opt.ga.runs},
-                      {"generations", opt.ga.generations},
-                      {"instrumental_variable", opt.objective.instrumentalVariable},
-                      {"pool", args.flag("pool")},
-                      {"noise_compensation", opt.objective.compensateNoise},
-                      {"noise_window_s", opt.objective.hasNoiseWindow()
-                                             ? json{opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds}
-                                             : json()},
-                      {"unknowns", unk}};
+                {"undamaged", undamagedHash},
+                {"domain", domain},
+                {"optimizer", optimizer},
+                {"seed", opt.ga.seed},
+                {"runs", opt.ga.runs},
+                {"generations", opt.ga.generations},
+                {"instrumental_variable", opt.objective.instrumentalVariable},
+                {"pool", args.flag("pool")},
+                {"noise_compensation", opt.objective.compensateNoise},
+                {"noise_window_s", opt.objective.hasNoiseWindow()
+                                       ? json{opt.objective.noiseBeginSeconds, opt.objective.noiseEndSeconds}
+                                       : json()},
+                {"unknowns", unk}};
   // Keys that older checkpoints lack are added only when not at their default, so a
   // checkpoint written before they existed still resumes.
   if (!opt.polish) settings["polish"] = false;
