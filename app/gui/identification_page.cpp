@@ -193,9 +193,23 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   summary_->setObjectName("identificationSummary");
   summary_->setWordWrap(true);
   summary_->setTextFormat(Qt::RichText);
+  keepUndamaged_ = new QPushButton(tr("Keep as undamaged state"));
+  keepUndamaged_->setObjectName("keepUndamaged");
+  keepUndamaged_->setToolTip(tr("Damage detection: these results' mean parameters become the undamaged state. Open the damaged "
+                                "state's session and identify: the search starts there and the summary gives the damage"));
+  keepUndamaged_->setEnabled(false);
+  forgetUndamaged_ = new QPushButton(tr("Forget it"));
+  forgetUndamaged_->setToolTip(tr("Identify without an undamaged state"));
+  undamagedLabel_ = new QLabel;
+  undamagedLabel_->setObjectName("undamagedState");
+  auto* damageRow = new QHBoxLayout;
+  damageRow->addWidget(keepUndamaged_);
+  damageRow->addWidget(forgetUndamaged_);
+  damageRow->addWidget(undamagedLabel_, 1);
   auto* results = new QVBoxLayout;
   results->addWidget(table_, 1);
   results->addWidget(summary_);
+  results->addLayout(damageRow);
   auto* resultsBox = new QWidget;
   resultsBox->setLayout(results);
 
@@ -212,6 +226,8 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   layout->addLayout(grid, 1);
 
   connect(run_, &QPushButton::clicked, this, &IdentificationPage::start);
+  connect(keepUndamaged_, &QPushButton::clicked, this, &IdentificationPage::keepAsUndamaged);
+  connect(forgetUndamaged_, &QPushButton::clicked, this, &IdentificationPage::forgetUndamaged);
   connect(cancel_, &QPushButton::clicked, this, &IdentificationPage::cancel);
   connect(doc_, &SessionDocument::sessionReplaced, this, [this] {
     cancel();  // the run's copy belongs to the session that was replaced
@@ -234,6 +250,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   connect(job_, &BackgroundJob::failed, this, [this](const QString& m) { endRun(false, m); });
   reloadRecords();
   reloadProblem();
+  showUndamaged();
 }
 
 namespace {
@@ -374,6 +391,7 @@ IdentificationSettings IdentificationPage::settings() const {
     if (records_->item(i)->checkState() == Qt::Checked) s.records.push_back(records_->item(i)->text().toStdString());
   s.optimizer = ident::optimizerFromName(optimizer_->currentData().toString().toStdString());
   s.pool = pool_->isChecked();
+  s.undamaged = undamaged_;
   s.runs = runs_->value();
   s.generations = generations_->value();
   s.seed = static_cast<unsigned long long>(seed_->value());
@@ -390,6 +408,9 @@ void IdentificationPage::setSettings(const IdentificationSettings& s) {
     records_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
   }
   pool_->setChecked(s.pool);
+  undamaged_ = s.undamaged;
+  showUndamaged();
+  updateSummary();
   optimizer_->setCurrentIndex(std::max(0, optimizer_->findData(QString::fromLatin1(ident::optimizerName(s.optimizer)))));
   runs_->setValue(s.runs);
   generations_->setValue(s.generations);
@@ -430,6 +451,7 @@ bool IdentificationPage::start() {
   clock_.start();
   timer_->start();
   run_->setEnabled(false);
+  keepUndamaged_->setEnabled(false);
   cancel_->setEnabled(true);
   return true;
 }
@@ -496,6 +518,38 @@ void IdentificationPage::addResultRow(const IdentifiedRecord& r) {
   table_->scrollToBottom();
 }
 
+bool IdentificationPage::keepAsUndamaged() {
+  if (results_.empty() || running()) return false;
+  std::map<std::string, std::pair<ident::SubstructureParameters, int>> sum;
+  for (const IdentifiedRecord& r : results_) {
+    auto& [p, n] = sum[r.domain.toStdString()];
+    p.supportKr += r.result.parameters.supportKr, p.alpha += r.result.parameters.alpha, p.beta += r.result.parameters.beta, ++n;
+  }
+  undamaged_.clear();
+  for (const auto& [domain, pn] : sum) {
+    const auto& [p, n] = pn;
+    undamaged_[domain] = {p.supportKr / n, p.alpha / n, p.beta / n};
+  }
+  showUndamaged();
+  updateSummary();
+  return true;
+}
+
+void IdentificationPage::forgetUndamaged() {
+  undamaged_.clear();
+  showUndamaged();
+  updateSummary();
+}
+
+void IdentificationPage::showUndamaged() {
+  QStringList parts;
+  for (const auto& [domain, p] : undamaged_)
+    parts << tr("%1 %2 N m/rad").arg(QString::fromStdString(domain)).arg(p.supportKr, 0, 'f', 1);
+  undamagedLabel_->setText(parts.isEmpty() ? tr("No undamaged state: no damage detection.")
+                                           : tr("Undamaged state (starts the search): %1").arg(parts.join(", ")));
+  forgetUndamaged_->setEnabled(!undamaged_.empty());
+}
+
 void IdentificationPage::updateSummary() {
   std::map<QString, std::vector<double>> kr;
   double reference = 0.0;
@@ -512,6 +566,13 @@ void IdentificationPage::updateSummary() {
                  .arg(s.reference, 0, 'f', 1)
                  .arg(s.meanErrorPct, 0, 'f', 2)
                  .arg(s.errorOfMeanPct, 0, 'f', 2);
+    if (const auto u = undamaged_.find(domain.toStdString()); u != undamaged_.end()) {
+      const ident::DamageSummary d = ident::damageIndex(values, u->second.supportKr);
+      lines << tr("&nbsp;&nbsp;damage (eq. 3.7) against the undamaged %1 N m/rad: mean %2 %, std %3 %")
+                   .arg(u->second.supportKr, 0, 'f', 1)
+                   .arg(100 * d.mean, 0, 'f', 2)
+                   .arg(100 * d.std, 0, 'f', 2);
+    }
   }
   summary_->setText(lines.join("<br>"));
 }
@@ -520,6 +581,7 @@ void IdentificationPage::endRun(bool completed, const QString& message) {
   pollProgress();  // what the worker posted before it returned
   timer_->stop();
   run_->setEnabled(doc_->session().identification && records_->count() > 0);
+  keepUndamaged_->setEnabled(!results_.empty());
   cancel_->setEnabled(false);
   QString text = message;
   if (completed) progress_->setValue(1000);

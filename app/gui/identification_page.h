@@ -63,6 +63,12 @@ class IdentificationPage : public QWidget {
   QString summaryText() const;
   long generationsReceived() const { return generationsReceived_; }
   const std::vector<IdentifiedRecord>& results() const { return results_; }
+  // Damage detection: the results' mean parameters per domain become the undamaged state.
+  // It stays when another session is opened (the damaged state's), starts the next runs'
+  // searches there, and the summary gives D = (K_d - K_u) / K_u (eq. 3.7). False when
+  // there are no results to keep.
+  bool keepAsUndamaged();
+  void forgetUndamaged();
 
  signals:
   void runEnded(bool completed);  // finished, failed or cancelled
@@ -75,6 +81,7 @@ class IdentificationPage : public QWidget {
   void pollProgress();  // the 10 Hz timer: take what the worker posted, redraw
   void addResultRow(const IdentifiedRecord& r);
   void updateSummary();
+  void showUndamaged();
   void endRun(bool completed, const QString& message);
 
   SessionDocument* doc_;
@@ -92,7 +99,9 @@ class IdentificationPage : public QWidget {
   bool loadingProblem_ = false;
   QComboBox* optimizer_;
   QSpinBox *runs_, *generations_, *seed_, *jobs_;
-  QPushButton *run_, *cancel_;
+  QPushButton *run_, *cancel_, *keepUndamaged_, *forgetUndamaged_;
+  QLabel* undamagedLabel_;
+  std::map<std::string, ident::SubstructureParameters> undamaged_;
   QProgressBar* progress_;
   QLabel *eta_, *status_, *summary_;
   PlotWidget *fitness_, *parameters_, *overlay_;

@@ -129,6 +129,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
   for (const auto& [domain, domainName] : domains) {
     ident::IdentifyOptions opt = setup.options(domain);
     opt.optimizer = st.optimizer;
+    if (const auto u = st.undamaged.find(domainName.toStdString()); u != st.undamaged.end()) opt.startFrom = {u->second};
     opt.ga.runs = st.runs;
     opt.ga.generations = st.generations;
     opt.ga.seed = st.seed;

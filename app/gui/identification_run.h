@@ -8,6 +8,7 @@
 // recomputed at most twice a second (about a millisecond each).
 #include <QString>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ struct IdentificationSettings {
   bool time = true, frequency = true;
   std::vector<std::string> records;  // labels; empty: all
   bool pool = false;                 // the chosen records fitted together, one result per domain (identifyRecords)
+  // Damage detection (thesis 3.4, 4.4): by domain ("time", "frequency"), the undamaged
+  // state's mean parameters, which start that domain's search (IdentifyOptions::startFrom).
+  std::map<std::string, ident::SubstructureParameters> undamaged;
   ident::Optimizer optimizer = ident::Optimizer::Ssrm;
   int runs = 15, generations = 100;  // SSRM's budget; the library optimisers get runs x generations generations
   unsigned long long seed = 1;

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QComboBox>
+#include <QLabel>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QListWidget>
@@ -167,6 +168,44 @@ class IdentificationPageTest : public QObject {
     const auto f1 = setup.load(setup.recordIndices({"F1"})[0]), f3 = setup.load(setup.recordIndices({"F3"})[0]);
     const auto direct = spud::ident::identifyRecords(setup.model(), {&f1.record, &f3.record}, setup.start(), setup.unknowns(), opt);
     QCOMPARE(page.results().at(0).result.parameters.supportKr, direct.parameters.supportKr);
+  }
+
+  void keptResultsStartTheDamagedStatesSearchAndGiveTheDamage() {
+    SessionDocument doc;
+    doc.open(demo());
+    IdentificationPage page(&doc);
+    QVERIFY(!page.keepAsUndamaged());  // nothing to keep yet
+    IdentificationSettings s;
+    s.time = false;
+    s.records = {"F1", "F2"};
+    s.runs = 1;
+    s.generations = 6;
+    s.jobs = 1;
+    page.setSettings(s);
+    QSignalSpy ended(&page, &IdentificationPage::runEnded);
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(60000));
+    QVERIFY(page.keepAsUndamaged());
+    const double ku = (page.results().at(0).result.parameters.supportKr + page.results().at(1).result.parameters.supportKr) / 2;
+    const spud::ident::SubstructureParameters kept = page.settings().undamaged.at("frequency");
+    QCOMPARE(kept.supportKr, ku);
+    QVERIFY(page.findChild<QLabel*>("undamagedState")->text().contains("frequency"));
+    // The "damaged" state here is the same session: the search starts from the kept mean.
+    QVERIFY(page.start());
+    QVERIFY(ended.wait(60000));
+    QVERIFY2(page.summaryText().contains("damage (eq. 3.7)"), qPrintable(page.summaryText()));
+    const spud::acq::SessionIdentification setup(spud::readSession(demo().toStdString()));
+    spud::ident::IdentifyOptions opt = setup.options(spud::ident::Domain::Frequency);
+    opt.ga.runs = 1, opt.ga.generations = 6, opt.ga.seed = 1, opt.ga.threads = 1;
+    opt.startFrom = {kept};
+    const auto direct = spud::ident::identifyRecord(setup.model(), setup.load(setup.recordIndices({"F1"})[0]).record, setup.start(),
+                                                    setup.unknowns(), opt);
+    QCOMPARE(page.results().at(0).result.parameters.supportKr, direct.parameters.supportKr);
+    const auto d = spud::ident::damageIndex({page.results().at(0).result.parameters.supportKr, page.results().at(1).result.parameters.supportKr}, ku);
+    QVERIFY2(page.summaryText().contains(QString::number(100 * d.mean, 'f', 2)), qPrintable(page.summaryText()));
+    page.forgetUndamaged();
+    QVERIFY(page.settings().undamaged.empty());
+    QVERIFY(!page.summaryText().contains("damage"));
   }
 
   void studyBudgetRunCancelsWithinASecondAndNeverBlocksTheGui() {
