@@ -42,6 +42,18 @@ class IdentificationPageTest : public QObject {
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
   }
 
+  // A short single-threaded run of `records` in one domain (the frequency domain unless `time`).
+  static IdentificationSettings shortRun(std::vector<std::string> records, int runs, int generations, bool time = false) {
+    IdentificationSettings s;
+    s.time = time;
+    s.frequency = !time;
+    s.records = std::move(records);
+    s.runs = runs;
+    s.generations = generations;
+    s.jobs = 1;
+    return s;
+  }
+
   static void expectDrawn(spud::gui::PlotWidget* w, const char* what) {
     QVERIFY2(w->figure() != nullptr, what);
     const QImage img = spud::plot::renderImage(*w->figure(), QSize(800, 400));
@@ -58,13 +70,8 @@ class IdentificationPageTest : public QObject {
     page.resize(1200, 800);
     page.show();
     QCOMPARE(page.findChild<QListWidget*>("identificationRecords")->count(), 10);
-    IdentificationSettings s;
-    s.time = false;
-    s.records = {"F2"};
-    s.runs = 2;
-    s.generations = 12;
+    IdentificationSettings s = shortRun({"F2"}, 2, 12);
     s.seed = 7;
-    s.jobs = 1;
     page.setSettings(s);
     QCOMPARE(page.settings().records, std::vector<std::string>{"F2"});
     QSignalSpy ended(&page, &IdentificationPage::runEnded);
@@ -103,13 +110,8 @@ class IdentificationPageTest : public QObject {
     QVERIFY(combo != nullptr);
     QCOMPARE(combo->count(), 3);
     QCOMPARE(page.settings().optimizer, spud::ident::Optimizer::Ssrm);  // the thesis's method by default
-    IdentificationSettings s;
-    s.time = false;
-    s.records = {"F2"};
+    IdentificationSettings s = shortRun({"F2"}, 1, 20);
     s.optimizer = spud::ident::Optimizer::Cmaes;
-    s.runs = 1;
-    s.generations = 20;
-    s.jobs = 1;
     page.setSettings(s);
     QCOMPARE(combo->currentData().toString(), QString("cmaes"));
     QCOMPARE(page.settings().optimizer, spud::ident::Optimizer::Cmaes);
@@ -145,13 +147,8 @@ class IdentificationPageTest : public QObject {
     doc.undoStack()->undo();
     QCOMPARE(doc.session().identification->noiseEndSeconds, 4.9);
 
-    IdentificationSettings s;
-    s.time = false;
-    s.records = {"F1", "F3"};
+    IdentificationSettings s = shortRun({"F1", "F3"}, 1, 8);
     s.pool = true;
-    s.runs = 1;
-    s.generations = 8;
-    s.jobs = 1;
     page.setSettings(s);
     QVERIFY(page.findChild<QCheckBox*>("identificationPool")->isChecked());
     QSignalSpy ended(&page, &IdentificationPage::runEnded);
@@ -175,13 +172,7 @@ class IdentificationPageTest : public QObject {
     doc.open(demo());
     IdentificationPage page(&doc);
     QVERIFY(!page.keepAsUndamaged());  // nothing to keep yet
-    IdentificationSettings s;
-    s.time = false;
-    s.records = {"F1", "F2"};
-    s.runs = 1;
-    s.generations = 6;
-    s.jobs = 1;
-    page.setSettings(s);
+    page.setSettings(shortRun({"F1", "F2"}, 1, 6));
     QSignalSpy ended(&page, &IdentificationPage::runEnded);
     QVERIFY(page.start());
     QVERIFY(ended.wait(60000));
@@ -263,13 +254,7 @@ class IdentificationPageTest : public QObject {
     IdentificationPage page(&doc);
     page.resize(1200, 800);
     page.show();  // the plots are painted as in the window
-    IdentificationSettings s;
-    s.frequency = false;
-    s.records = {"F1", "F3"};
-    s.runs = 3;
-    s.generations = 40;
-    s.jobs = 1;
-    page.setSettings(s);
+    page.setSettings(shortRun({"F1", "F3"}, 3, 40, true));
     QSignalSpy ended(&page, &IdentificationPage::runEnded);
     QTest::qWait(300);  // the first paint of the page is not the run's
     const double guiCpuBefore = threadCpuSeconds();
@@ -307,12 +292,7 @@ class IdentificationPageTest : public QObject {
     QVERIFY2(page.statusText().contains("identification.band_hz"), qPrintable(page.statusText()));
     QCOMPARE(doc.session().identification->bandHighHz, 480.0);
 
-    IdentificationSettings s;
-    s.time = false;
-    s.records = {"F1"};
-    s.runs = 1;
-    s.generations = 5;
-    page.setSettings(s);
+    page.setSettings(shortRun({"F1"}, 1, 5));
     QSignalSpy ended(&page, &IdentificationPage::runEnded);
     QVERIFY(page.start());
     QVERIFY(ended.wait(60000));
