@@ -23,6 +23,7 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
+#include "app/gui/optimizer_choice.h"
 #include "app/gui/session_document.h"
 
 namespace spud::gui {
@@ -51,6 +52,7 @@ CampaignPage::CampaignPage(SessionDocument* doc, QWidget* parent) : QWidget(pare
   jobs_->setRange(1, std::max(1, QThread::idealThreadCount()));
   jobs_->setValue(jobs_->maximum());
   jobs_->setToolTip(tr("Threads for the identification and the diagnosis (at most the cores)"));
+  optimizer_ = makeOptimizerChoice("campaignOptimizer");
   quick_ = new QCheckBox(tr("Quick check (two records, short search, two candidate effects)"));
   quick_->setToolTip(tr("A few seconds' run of every step, to check the session before the full campaign"));
   run_ = new QPushButton(tr("Run campaign"));
@@ -79,6 +81,7 @@ CampaignPage::CampaignPage(SessionDocument* doc, QWidget* parent) : QWidget(pare
   auto* form = new QFormLayout;
   form->addRow(tr("Report folder"), reportDir_);
   form->addRow(tr("Threads"), jobs_);
+  form->addRow(tr("Optimizer"), optimizer_);
   form->addRow(QString(), quick_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(run_);
@@ -135,7 +138,8 @@ bool CampaignPage::start() {
     status_->setText(tr("Give a report folder."));
     return false;
   }
-  QStringList args{"campaign", doc_->folder(), "--report", reportDir_->text().trimmed(), "--jobs", QString::number(jobs_->value())};
+  QStringList args{"campaign", doc_->folder(), "--report", reportDir_->text().trimmed(), "--jobs", QString::number(jobs_->value()),
+                   "--optimizer", optimizer_->currentData().toString()};
   if (quick_->isChecked())
     args << "--records" << "F1,F2" << "--generations" << "5" << "--runs" << "2" << "--effects" << "leg_hull_joint,leg_support_joint"
          << "--folds" << "2";

@@ -9,6 +9,7 @@
 #include <QWidget>
 
 class QCheckBox;
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -56,6 +57,7 @@ class CampaignPage : public QWidget {
   QString cli_;
   QLineEdit* reportDir_;
   QSpinBox* jobs_;
+  QComboBox* optimizer_;
   QCheckBox* quick_;
   QPushButton* run_;
   QPushButton* cancel_;

@@ -22,6 +22,7 @@
 #include <map>
 
 #include "app/gui/background_job.h"
+#include "app/gui/optimizer_choice.h"
 #include "app/gui/palette.h"
 #include "app/gui/plot_widget.h"
 #include "app/gui/session_document.h"
@@ -96,14 +97,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   quietEnd_->setObjectName("quietWindowEnd");
   bandLow_->setToolTip(tr("Lower edge of the band fitted (both domains)"));
   bandHigh_->setToolTip(tr("Upper edge of the band fitted (both domains)"));
-  optimizer_ = new QComboBox;
-  optimizer_->setObjectName("identificationOptimizer");
-  // The item data is the name `spudlab-cli identify --optimizer` takes.
-  optimizer_->addItem(tr("SSRM over iGAMAS (the thesis)"), "ssrm");
-  optimizer_->addItem(tr("CMA-ES (pagmo)"), "cmaes");
-  optimizer_->addItem(tr("Differential evolution (pagmo)"), "de");
-  optimizer_->setToolTip(tr("The global search. The library optimisers get the same budget (runs x generations of 30) and "
-                            "may stop earlier once converged; they evaluate one individual at a time"));
+  optimizer_ = makeOptimizerChoice("identificationOptimizer");
   pool_ = new QCheckBox(tr("Fit the records together"));
   pool_->setObjectName("identificationPool");
   pool_->setToolTip(tr("One support_kr for all chosen records: the frequency domain averages their spectra (about the time of "

@@ -4,6 +4,9 @@
 // their pages; Save As writes a session that reads back.
 #include <QApplication>
 #include <QDir>
+#include <QComboBox>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QTextBrowser>
@@ -163,7 +166,11 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!page->running(), 1000);
     QVERIFY(t.elapsed() < 1000);
     QVERIFY(page->statusText().contains("Cancelled"));
-    // A whole (quick) run: every step ok, the verdict and the report shown.
+    // A whole (quick) run: every step ok, the verdict and the report shown; the optimizer
+    // chosen reaches both identifications.
+    auto* optimizer = page->findChild<QComboBox*>("campaignOptimizer");
+    QVERIFY(optimizer != nullptr);
+    optimizer->setCurrentIndex(optimizer->findData("cmaes"));
     QSignalSpy done(page, &spud::gui::CampaignPage::finished);
     QVERIFY(page->start());
     QVERIFY(done.wait(240000));
@@ -171,6 +178,12 @@ class MainWindowTest : public QObject {
     for (int i = 0; i < page->steps()->count(); ++i) QVERIFY2(page->steps()->item(i)->text().endsWith(": ok"), qPrintable(page->steps()->item(i)->text()));
     QVERIFY(page->report()->toPlainText().contains("leg_hull_joint"));
     QVERIFY(QFile::exists(tmp.filePath("report/report.html")));
+    {
+      QFile f(tmp.filePath("report/campaign.json"));
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      const QJsonObject campaign = QJsonDocument::fromJson(f.readAll()).object();
+      QCOMPARE(campaign["options"].toObject()["optimizer"].toString(), QString("cmaes"));
+    }
     // An unsaved edit is refused: the campaign runs on the session on disk.
     spud::RigSpec rig = w.document()->session().rig;
     rig.hull.mass *= 1.01;
