@@ -514,16 +514,10 @@ void IdentificationPage::addResultRow(const IdentifiedRecord& r) {
 
 bool IdentificationPage::keepAsUndamaged() {
   if (results_.empty() || running()) return false;
-  std::map<std::string, std::pair<ident::SubstructureParameters, int>> sum;
-  for (const IdentifiedRecord& r : results_) {
-    auto& [p, n] = sum[r.domain.toStdString()];
-    p.supportKr += r.result.parameters.supportKr, p.alpha += r.result.parameters.alpha, p.beta += r.result.parameters.beta, ++n;
-  }
+  std::map<std::string, std::vector<ident::SubstructureParameters>> byDomain;
+  for (const IdentifiedRecord& r : results_) byDomain[r.domain.toStdString()].push_back(r.result.parameters);
   undamaged_.clear();
-  for (const auto& [domain, pn] : sum) {
-    const auto& [p, n] = pn;
-    undamaged_[domain] = {p.supportKr / n, p.alpha / n, p.beta / n};
-  }
+  for (const auto& [domain, sets] : byDomain) undamaged_[domain] = ident::meanParameters(sets);
   showUndamaged();
   updateSummary();
   return true;

@@ -122,8 +122,8 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
   if (st.pool) groups.push_back(chosen);
   else
     for (std::size_t index : chosen) groups.push_back({index});
-  const long perRecord = static_cast<long>(st.runs) * st.generations;
-  const double total = static_cast<double>(perRecord) * static_cast<double>(groups.size() * domains.size());
+  const long perIdentification = static_cast<long>(st.runs) * st.generations;
+  const double total = static_cast<double>(perIdentification) * static_cast<double>(groups.size() * domains.size());
   long before = 0;  // generations of the records already done
   std::map<std::size_t, acq::LoadedRecord> loaded;  // each record imported once for both domains
   for (const auto& [domain, domainName] : domains) {
@@ -156,7 +156,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
       header.record = QString("%1, %2 domain").arg(label, domainName);
       for (const ident::Unknown& u : unknowns) header.unknowns.push_back(QString("%1 (%2)").arg(QString::fromStdString(u.name), QString::fromLatin1(ident::unknownUnit(u.name))));
       // The library optimisers make one run of runs x generations generations.
-      header.generationsPerRun = st.optimizer == ident::Optimizer::Ssrm ? st.generations : perRecord;
+      header.generationsPerRun = st.optimizer == ident::Optimizer::Ssrm ? st.generations : perIdentification;
       progress.beginRecord(header);
       const OverlayMaker overlay(setup.model(), rec, opt, header.record);
       progress.setStage(QString("%1: searching").arg(header.record), before / total);
@@ -197,7 +197,7 @@ void runIdentification(const Session& session, const IdentificationSettings& st,
       for (const std::string& w : r.warnings) progress.addWarning(QString::fromStdString(w));
       progress.setOverlay(overlay.make(r.parameters));
       progress.addResult({domainName, r, setup.start().supportKr, std::chrono::duration<double>(Clock::now() - started).count(), posting});
-      before += perRecord;
+      before += perIdentification;
     }
   }
   progress.setStage("done", 1.0);

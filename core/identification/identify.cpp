@@ -294,6 +294,14 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
   return out;
 }
 
+SubstructureParameters meanParameters(const std::vector<SubstructureParameters>& sets) {
+  if (sets.empty()) throw InputError("identification", "no identified parameters to average");
+  SubstructureParameters m;
+  for (const SubstructureParameters& p : sets) m.supportKr += p.supportKr, m.alpha += p.alpha, m.beta += p.beta;
+  const double n = static_cast<double>(sets.size());
+  return {m.supportKr / n, m.alpha / n, m.beta / n};
+}
+
 ParameterSummary summarize(const std::vector<double>& v, double ref) {
   ParameterSummary s;
   s.reference = ref;

@@ -67,11 +67,16 @@ RecordIdentification identifyRecord(const ReducedSubstructure& model, const Subs
 // domain sums their eq. 3.5 terms. The result's label is jointLabel of the records' labels.
 // Against errors in variables (issue 6, trap 3): the interface spectra's estimation error,
 // which the resonance of T amplifies, falls with the number of segments averaged.
-// The label of records identified together: theirs joined by "+" ("F1+F2").
-std::string jointLabel(const std::vector<std::string>& labels);
 RecordIdentification identifyRecords(const ReducedSubstructure& model, const std::vector<const SubstructureRecord*>& records,
                                      const SubstructureParameters& start, const std::vector<Unknown>& unknowns,
                                      const IdentifyOptions& opt, const ProgressFn& progress = {});
+
+// The label of records identified together: theirs joined by "+" ("F1+F2").
+std::string jointLabel(const std::vector<std::string>& labels);
+
+// The mean of identified parameter sets (the undamaged state that damage detection starts
+// from). Throws InputError when there are none.
+SubstructureParameters meanParameters(const std::vector<SubstructureParameters>& sets);
 
 struct ParameterSummary {
   double mean = 0.0, std = 0.0;

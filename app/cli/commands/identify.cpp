@@ -40,17 +40,18 @@ ident::SubstructureParameters undamagedMean(const std::string& file, const std::
   }
   if (!u.is_object() || !u.contains("records") || !u["records"].is_array() || u["records"].empty())
     throw InputError(file, "no identified records; " + expected);
-  std::map<std::string, double> sum;
-  for (size_t i = 0; i < u["records"].size(); ++i)
-    for (const char* name : {"support_kr", "alpha", "beta"}) {
-      const json& r = u["records"][i];
+  std::vector<ident::SubstructureParameters> sets;
+  for (size_t i = 0; i < u["records"].size(); ++i) {
+    const json& r = u["records"][i];
+    auto number = [&](const char* name) {
       if (!r.is_object() || !r.contains("parameters") || !r["parameters"].is_object() || !r["parameters"].contains(name) ||
           !r["parameters"][name].is_number())
         throw InputError(file + " records[" + std::to_string(i) + "].parameters." + name, "expected a number; " + expected);
-      sum[name] += r["parameters"][name].get<double>();
-    }
-  const double n = static_cast<double>(u["records"].size());
-  const ident::SubstructureParameters p{sum["support_kr"] / n, sum["alpha"] / n, sum["beta"] / n};
+      return r["parameters"][name].get<double>();
+    };
+    sets.push_back({number("support_kr"), number("alpha"), number("beta")});
+  }
+  const ident::SubstructureParameters p = ident::meanParameters(sets);
   if (!(p.supportKr > 0.0)) throw InputError(file, "the undamaged support_kr must be positive, got " + std::to_string(p.supportKr));
   return p;
 }

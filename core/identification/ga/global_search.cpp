@@ -50,10 +50,12 @@ struct FitnessProblem {
     ++r.evaluations;
     if (fit > r.bestFitness) r.bestFitness = fit, r.best = genes;
     s.generationSum += fit;
-    // One report per population's worth of evaluations after the initial population, so a
-    // generation here is what a generation of the GA is in the progress stream.
+    // A generation ends with each population's worth of evaluations, the initial population
+    // first; one report after each later one, so a generation here is what a generation of
+    // the GA is in the progress stream.
     const long p = s.populationSize;
-    if (r.evaluations > p && (r.evaluations - p) % p == 0 && *s.progress) {
+    const bool generationEnds = r.evaluations >= p && (r.evaluations - p) % p == 0;
+    if (generationEnds && r.evaluations > p && *s.progress) {
       GenerationReport rep;
       rep.run = 1;
       rep.generation = static_cast<int>((r.evaluations - p) / p);
@@ -67,7 +69,7 @@ struct FitnessProblem {
         throw CancelSearch{};
       }
     }
-    if (r.evaluations >= p && (r.evaluations - p) % p == 0) s.generationSum = 0.0;
+    if (generationEnds) s.generationSum = 0.0;
     return {fit > 0.0 ? 1.0 / fit : kUnfitCost};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
@@ -79,9 +81,7 @@ struct FitnessProblem {
 
 GaResult librarySearch(Optimizer which, const FitnessFn& f, const Limits& limits, const GaOptions& o, const ProgressFn& progress,
                        const std::vector<Eigen::VectorXd>& seeds) {
-  if (const std::string e = o.validate(); !e.empty()) throw InputError("GA options", e);
-  for (Eigen::Index i = 0; i < limits.lo.size(); ++i)
-    if (!(limits.lo[i] < limits.hi[i])) throw InputError("search bounds", "min must be below max for every unknown");
+  validateSearch(limits, o);
   auto state = std::make_shared<SearchState>();
   state->fitness = &f;
   state->progress = &progress;

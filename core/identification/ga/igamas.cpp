@@ -246,11 +246,15 @@ GaResult igamasRun(const FitnessFn& f, const Limits& L, const GaOptions& o, std:
   return res;
 }
 
+void validateSearch(const Limits& limits, const GaOptions& o) {
+  if (const std::string e = o.validate(); !e.empty()) throw InputError("GA options", e);
+  for (Eigen::Index i = 0; i < limits.lo.size(); ++i)
+    if (!(limits.lo[i] < limits.hi[i])) throw InputError("search bounds", "min must be below max for every unknown");
+}
+
 GaResult ssrmSearch(const FitnessFn& f, const Limits& original, const GaOptions& o, const ProgressFn& progress,
                     const std::vector<Eigen::VectorXd>& seeds) {
-  if (const std::string e = o.validate(); !e.empty()) throw InputError("GA options", e);
-  for (Eigen::Index i = 0; i < original.lo.size(); ++i)
-    if (!(original.lo[i] < original.hi[i])) throw InputError("search bounds", "min must be below max for every unknown");
+  validateSearch(original, o);
   GaResult total;
   total.bestFitness = -1.0;
   Limits L = original;

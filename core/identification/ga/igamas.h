@@ -72,6 +72,10 @@ struct GaResult {
 GaResult igamasRun(const FitnessFn& f, const Limits& limits, const GaOptions& o, std::uint64_t runSeed, int runIndex,
                    const std::vector<Eigen::VectorXd>& seedIndividuals, const ProgressFn& progress, long evaluationsSoFar);
 
+// Throws InputError when the options are unusable or a limit's min is not below its max:
+// what every global search (ssrmSearch, ga/global_search.h) checks before it starts.
+void validateSearch(const Limits& limits, const GaOptions& o);
+
 // SSRM over iGAMAS: o.runs runs, narrowing the limits after o.ssrmStartRun runs.
 GaResult ssrmSearch(const FitnessFn& f, const Limits& original, const GaOptions& o, const ProgressFn& progress = {},
                     const std::vector<Eigen::VectorXd>& seedIndividuals = {});
