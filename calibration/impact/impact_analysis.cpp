@@ -200,10 +200,10 @@ ImpactSummary analyseImpacts(const std::vector<ImpactRecord>& records, const Imp
     fo.zeroPadFactor = o.zeroPadFactor;
 
     std::vector<double> jac;
-    double fitSe2 = 0.0;
+    double fitSe2 = 0.0, fitDampingSe2 = 0.0;
     int failed = 0;
     for (const auto& hs : spectra) {
-      double wsum = 0.0, fsum = 0.0, zsum = 0.0, se2 = 0.0;
+      double wsum = 0.0, fsum = 0.0, zsum = 0.0, se2 = 0.0, zse2 = 0.0;
       for (Eigen::Index c = 0; c < channels; ++c) {
         const Eigen::VectorXcd& X = hs.X.col(c);
         Eigen::Index kk = k;
@@ -222,11 +222,13 @@ ImpactSummary analyseImpacts(const std::vector<ImpactRecord>& records, const Imp
         fsum += w * f.naturalFrequency;
         zsum += w * (f.dampingRatio - (useExp ? exponentialDampingCorrection(s.exponentialTau, f.naturalFrequency) : 0.0));
         se2 += w * w * f.frequencyStdError * f.frequencyStdError;
+        zse2 += w * w * f.dampingStdError * f.dampingStdError;
       }
       if (wsum <= 0.0) continue;
       e.perHitFrequency.push_back(fsum / wsum);
       e.perHitDamping.push_back(zsum / wsum);
       fitSe2 += se2 / (wsum * wsum);
+      fitDampingSe2 += zse2 / (wsum * wsum);
     }
     if (failed > 0)
       s.warnings.push_back("mode near " + num("%.3f", e.quadraticFrequency) + " Hz: the single-mode fit failed on " +
@@ -243,7 +245,7 @@ ImpactSummary analyseImpacts(const std::vector<ImpactRecord>& records, const Imp
       e.spread = stdOf(e.perHitFrequency);
       e.uncertainty = n >= 2 ? e.spread / std::sqrt(n) : std::sqrt(fitSe2);
       e.dampingRatio = meanOf(e.perHitDamping);
-      e.dampingUncertainty = n >= 2 ? stdOf(e.perHitDamping) / std::sqrt(n) : 0.0;
+      e.dampingUncertainty = n >= 2 ? stdOf(e.perHitDamping) / std::sqrt(n) : std::sqrt(fitDampingSe2);
     }
     if (e.dampingRatio <= 0.0)
       s.warnings.push_back("mode near " + num("%.3f", e.frequency) +

@@ -43,7 +43,7 @@ struct ModeEstimate {
   double uncertainty = 0.0;         // Hz, standard error of that mean (fit SE with one hit)
   double spread = 0.0;              // Hz, standard deviation over hits (0 with one hit)
   double dampingRatio = 0.0;        // from the fit, window-corrected (mean over hits)
-  double dampingUncertainty = 0.0;  // standard error over hits
+  double dampingUncertainty = 0.0;  // standard error over hits (the fit's with one hit)
   double halfPowerDampingRatio = -1.0;  // from the averaged spectrum, window-corrected; < 0: not measurable
   double quadraticFrequency = 0.0;  // Hz, log-parabola peak of the averaged spectrum (damped peak)
   double jacobsenFrequency = 0.0;   // Hz, Jacobsen, mean over hits and channels (damped peak)

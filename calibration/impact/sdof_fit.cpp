@@ -93,6 +93,7 @@ SdofFitSummary fitSdofSpectrum(const Eigen::Ref<const Eigen::VectorXcd>& X, cons
     const int dof = static_cast<int>(o.kHigh - o.kLow + 1) - 5;
     const double s2 = dof > 0 ? 2.0 * ss.final_cost / dof : 0.0;
     s.frequencyStdError = std::sqrt(std::max(C[0] * s2 * std::max(1, o.zeroPadFactor), 0.0));
+    s.dampingStdError = std::sqrt(std::max(C[6] * s2 * std::max(1, o.zeroPadFactor), 0.0)) / wn;  // zeta = sigma / wn
   }
   return s;
 }

@@ -32,6 +32,7 @@ struct SdofFitSummary {
   double dampingRatio = 0.0;      // of the data as fitted (window damping included)
   double decayRate = 0.0;         // sigma, 1/s
   double frequencyStdError = 0.0; // Hz, from ceres::Covariance, scaled for the padded lines
+  double dampingStdError = 0.0;   // of dampingRatio, from the decay rate's variance (the same scaling)
   double amplitude = 0.0;         // |A| in spectrum units
   double rmsResidual = 0.0;       // relative to the band's peak magnitude
   std::string message;

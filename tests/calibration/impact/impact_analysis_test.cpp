@@ -76,3 +76,31 @@ TEST(ImpactAnalysis, HitsArePooledOverRecordsAndMismatchedRatesRejected) {
   c.sampleRate = 2000.0;
   EXPECT_THROW(analyseImpacts({a, c}, {}), InputError);
 }
+
+// One hit: the damping's standard uncertainty comes from the single-mode fit's covariance
+// (the diagnosis compares it with the model's damping). Over noise realisations it must
+// cover the scatter without hiding it. Measured: the RMS of (zeta - true) / SE is 0.23 (the
+// covariance of a magnitude fit on zero-padded lines overstates the decay rate's
+// scatter about fourfold: a conservative figure), against 1.4 for the frequency's.
+TEST(ImpactAnalysis, OneHitDampingUncertaintyCoversItsScatter) {
+  const double fn = 8.78, zeta = 0.005;
+  double sum2 = 0.0;
+  const int trials = 24;
+  for (int t = 0; t < trials; ++t) {
+    Eigen::MatrixXd shapes(2, 1), phases(2, 1);
+    shapes << 1.0, 0.6;
+    phases << 0.2, -1.0;
+    const auto r = test::decayRecord(4000, fs, {0.5}, {{fn, zeta}}, shapes, phases, 0.05, 500 + t);
+    const ImpactSummary s = analyseImpacts({r}, {});
+    ASSERT_EQ(s.hits.size(), 1u);
+    const ModeEstimate& m = s.modes.front();
+    ASSERT_GT(m.dampingUncertainty, 0.0);
+    EXPECT_LT(m.dampingUncertainty, 0.2 * zeta);
+    const double z = (m.dampingRatio - zeta) / m.dampingUncertainty;
+    sum2 += z * z;
+  }
+  const double rms = std::sqrt(sum2 / trials);
+  std::cout << "one hit, 5% noise: (zeta - true) / SE has RMS " << rms << " over " << trials << " records\n";
+  EXPECT_GT(rms, 0.1);
+  EXPECT_LT(rms, 1.5);
+}
