@@ -368,23 +368,33 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
         cr.checkedOn.push_back("none: no data of the stages it changes");
         return cr;
       }
-      cr.value = fitRigEffect(s, c, on, sd, o.significanceZ);
+      cr.value = fitRigEffect(s, c, on, sd);
       const double xe = effectToX(cr.value, c);
       if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(c.parameter);
       for (Stage st : on) cr.fittedOn.push_back(toString(st));
-      // Leave one stage out: fitted on one, checked on the other.
-      if (on.size() == 2) {
-        for (int k = 0; k < 2; ++k) {
-          const Stage fitOn = on[static_cast<size_t>(k)], check = on[static_cast<size_t>(1 - k)];
-          const double v = fitRigEffect(s, c, {fitOn}, sd, o.significanceZ);
-          const StageGap g = stageOf(check, rigWith(s, {{&c, v}}), sd, o.significanceZ);
-          cr.stageZBefore[toString(check)] = baseZ(check);
-          cr.stageZAfter[toString(check)] = g.z;
-          cr.checkedOn.push_back(std::string(toString(check)) + " (fitted on " + toString(fitOn) + ")");
+      // Leave one measurement out: each measurement the effect changes is predicted by a
+      // fit to the others (a static sway from the impact frequencies, one mode from the
+      // other modes and the sway), so that an effect is checked within a stage too.
+      const std::vector<Measurement> informative = informativeMeasurements(s, c, on, sd);
+      if (informative.size() >= 2) {
+        std::map<Stage, StageResiduals> held;
+        for (Stage st : on) held[st] = residualsOf(st, s.rig, sd);
+        for (const Measurement& m : informative) {
+          const double v = fitRigEffect(s, c, on, sd, m);
+          const StageResiduals pred = residualsOf(m.stage, rigWith(s, {{&c, v}}), sd);
+          StageResiduals& h = held[m.stage];
+          h.r[m.index] = pred.r[m.index], h.practical[m.index] = pred.practical[m.index], h.details[m.index] = pred.details[m.index];
+        }
+        for (Stage st : on) {
+          cr.stageZBefore[toString(st)] = baseZ(st);
+          cr.stageZAfter[toString(st)] = stageFrom(st, held[st], o.significanceZ).z;
+          cr.checkedOn.push_back(std::string(toString(st)) + " (each measurement predicted from a fit to the others)");
         }
       } else {
         cr.validated = false;
-        cr.checkedOn.push_back("none: only the " + std::string(toString(on[0])) + " stage has data it changes");
+        cr.checkedOn.push_back(informative.empty() ? std::string("none: no measurement changes with it")
+                                                   : "none: only one measurement changes with it (" +
+                                                         measurementName(informative[0], s.rig, sd) + ")");
       }
       double chi2 = 0.0, chi2b = 0.0;
       int n = 0;

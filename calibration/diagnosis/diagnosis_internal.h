@@ -174,12 +174,37 @@ struct StageData {
 
 StageData stageData(const Session& s, std::vector<std::string>& notes);
 bool hasData(Stage st, const StageData& d);
+
+// A static or impact stage's normalised residuals (model - measured) / u, one per
+// measurement, always the same measurements in the same order whatever the rig.
+struct StageResiduals {
+  std::vector<double> r;
+  std::vector<double> practical;  // |model - measured| / measured over the measurement's resolution: >= 1 is a real difference
+  std::vector<std::string> details;
+};
+StageResiduals staticResiduals(const RigSpec& rig, const StageData& d);
+StageResiduals impactResiduals(const RigSpec& rig, const StageData& d);
+StageResiduals residualsOf(Stage st, const RigSpec& rig, const StageData& d);
+StageGap stageFrom(Stage st, const StageResiduals& res, double zSig);
 StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig);
 StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig);
 RigSpec rigWith(const Session& s, const std::vector<Applied>& fx);
-double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d, double zSig);
+
+struct Measurement {
+  Stage stage;
+  size_t index;  // into the stage's StageResiduals
+};
+// The measurements of the stages in `on` that the effect changes (compared at two values
+// across its range); the others cannot check it.
+std::vector<Measurement> informativeMeasurements(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d);
+// "sway stiffness (supports blocked)", "mode 2", ...
+std::string measurementName(const Measurement& m, const RigSpec& rig, const StageData& d);
+// 1-D least-squares fit of a rig effect to the measurements of the stages in `on`, all of
+// them or all but `leaveOut` (a coarse scan, then golden section on the effect's scale).
+double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
+                    std::optional<Measurement> leaveOut = std::nullopt);
 std::string fmt(double v);
 
 }  // namespace spud::diag::detail

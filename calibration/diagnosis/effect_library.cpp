@@ -79,7 +79,8 @@ Library candidateLibrary(const Session& s, const std::string& wanted) {
   }
   if (want.count("modal_damping"))
     lib.notTested.push_back({"modal_damping", "one substructure mode lies in the identification band, and Rayleigh alpha, beta (identified with "
-                                              "every candidate) give it any damping ratio: modal damping cannot be told from Rayleigh damping there"});
+                                              "every candidate) give it any damping ratio: modal damping cannot be told from Rayleigh damping there. The "
+                                              "impact stage compares each hammer-test mode's damping ratio with the session's damping law"});
   if (want.count("support_friction"))
     lib.notTested.push_back({"support_friction", "Coulomb friction is non-linear (amplitude dependent); the linear candidate models cannot "
                                                  "represent it. A test at two shaker levels would reveal it as an amplitude-dependent fixity"});

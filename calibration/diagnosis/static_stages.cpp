@@ -1,5 +1,7 @@
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "calibration/diagnosis/diagnosis_internal.h"
@@ -40,53 +42,90 @@ std::string fmt(double v) {
 
 constexpr double kStaticResolution = 0.005;     // relative: stiffness differences below 0.5% are no gap
 constexpr double kFrequencyResolution = 0.001;  // relative: frequency differences below 0.1% are no gap
+// Damping from one hammer hit's single-mode fit, less what the exponential window adds:
+// its statistical error understates the estimator's own bias (on the virtual lab's clean
+// cases, 2-4% high on the 8.8 Hz sway mode and 0.5-1% on the 284 Hz leg mode), so 5% of
+// the value joins its uncertainty, and differences below 10% are no gap.
+constexpr double kDampingSystematic = 0.05;
+constexpr double kDampingResolution = 0.10;
 
-StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig) {
-  std::vector<double> r;
-  std::vector<std::string> det;
-  double rel = 0.0;
+// The model's damping ratio of mode k (circular frequency w), or none where the session
+// states no damping for it (no damping block, or a modal list without the mode).
+std::optional<double> modelDampingRatio(const DampingSpec& d, Eigen::Index k, double w) {
+  if (d.type == DampingSpec::Type::Rayleigh) return d.alpha / (2.0 * w) + 0.5 * d.beta * w;
+  if (d.type == DampingSpec::Type::Modal)
+    for (const ModalRatio& r : d.ratios)
+      if (r.mode == k + 1) return r.zeta;
+  return std::nullopt;
+}
+
+StageResiduals staticResiduals(const RigSpec& rig, const StageData& d) {
+  StageResiduals out;
   if (d.sway) {
     const double k = cal::blockedSwayStiffness(rig);
-    rel = std::max(rel, std::abs(k - d.sway->stiffness) / d.sway->stiffness);
-    r.push_back((k - d.sway->stiffness) / d.sway->stdError);
-    det.push_back("sway stiffness (supports blocked): model " + fmt(k) + " N/m, measured " + fmt(d.sway->stiffness) + " +- " +
-                  fmt(d.sway->stdError) + " N/m");
+    out.practical.push_back(std::abs(k - d.sway->stiffness) / d.sway->stiffness / kStaticResolution);
+    out.r.push_back((k - d.sway->stiffness) / d.sway->stdError);
+    out.details.push_back("sway stiffness (supports blocked): model " + fmt(k) + " N/m, measured " + fmt(d.sway->stiffness) + " +- " +
+                          fmt(d.sway->stdError) + " N/m");
   }
   if (d.springKr) {
     double kr = 0.0;
     for (const LegSpec& l : rig.legs)
       if (l.support.name == d.springName && l.support.kr) kr = *l.support.kr;
     if (kr > 0) {
-      rel = std::max(rel, std::abs(kr - d.springKr->first) / d.springKr->first);
-      r.push_back((kr - d.springKr->first) / d.springKr->second);
-      det.push_back("support " + d.springName + " kr: model " + fmt(kr) + " N m/rad, spring test " + fmt(d.springKr->first) +
-                    " +- " + fmt(d.springKr->second) + " N m/rad");
+      out.practical.push_back(std::abs(kr - d.springKr->first) / d.springKr->first / kStaticResolution);
+      out.r.push_back((kr - d.springKr->first) / d.springKr->second);
+      out.details.push_back("support " + d.springName + " kr: model " + fmt(kr) + " N m/rad, spring test " + fmt(d.springKr->first) +
+                            " +- " + fmt(d.springKr->second) + " N m/rad");
     }
   }
-  return chiStage("static", r, det, zSig, rel >= kStaticResolution);
+  return out;
 }
 
-StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) {
-  std::vector<double> r;
-  std::vector<std::string> det;
-  double rel = 0.0;
-  if (!d.frequencies.empty()) {
-    const Eigen::VectorXd f = cal::naturalFrequenciesHz(rig);
-    for (const auto& m : d.frequencies) {
-      Eigen::Index best = 0;
-      for (Eigen::Index k = 1; k < f.size(); ++k)
-        if (std::abs(f[k] - m.frequency) < std::abs(f[best] - m.frequency)) best = k;
-      if (std::abs(f[best] - m.frequency) > 0.25 * m.frequency) continue;  // no model mode near it
-      const double um = best < d.frequencyModelError.size() ? d.frequencyModelError[best] * f[best] : 0.0;
-      const double u = std::hypot(m.stdError, um);
-      r.push_back((f[best] - m.frequency) / u);
-      rel = std::max(rel, std::abs(f[best] - m.frequency) / m.frequency);
-      det.push_back("mode " + std::to_string(best + 1) + ": model " + fmt(f[best]) + " Hz, measured " + fmt(m.frequency) +
-                    " +- " + fmt(m.stdError) + " Hz (model discretisation +- " + fmt(um) + " Hz)");
+StageResiduals impactResiduals(const RigSpec& rig, const StageData& d) {
+  StageResiduals out;
+  if (d.frequencies.empty()) return out;
+  const Eigen::VectorXd f = cal::naturalFrequenciesHz(rig);
+  // Every measured peak against the model mode nearest to it, however far: leaving out a
+  // peak that no mode is near would make the stage's chi-square jump where a mode moves
+  // out of reach, and a fit would push modes away from the peaks to drop them (a soft
+  // leg-hull joint was once fitted 30 times too stiff that way).
+  for (const auto& m : d.frequencies) {
+    Eigen::Index best = 0;
+    for (Eigen::Index k = 1; k < f.size(); ++k)
+      if (std::abs(f[k] - m.frequency) < std::abs(f[best] - m.frequency)) best = k;
+    const double um = best < d.frequencyModelError.size() ? d.frequencyModelError[best] * f[best] : 0.0;
+    const double u = std::hypot(m.stdError, um);
+    out.r.push_back((f[best] - m.frequency) / u);
+    out.practical.push_back(std::abs(f[best] - m.frequency) / m.frequency / kFrequencyResolution);
+    out.details.push_back("mode " + std::to_string(best + 1) + ": model " + fmt(f[best]) + " Hz, measured " + fmt(m.frequency) + " +- " +
+                          fmt(m.stdError) + " Hz (model discretisation +- " + fmt(um) + " Hz)");
+    // Its damping, where both the test and the session state one: a damping law the
+    // session gets wrong (modal damping, friction) shows here, not in the shaker band.
+    const std::optional<double> zm = modelDampingRatio(rig.damping, best, 2.0 * std::numbers::pi * f[best]);
+    if (zm && m.dampingRatio > 0.0 && m.dampingStdError > 0.0) {
+      const double uz = std::hypot(m.dampingStdError, kDampingSystematic * m.dampingRatio);
+      out.r.push_back((*zm - m.dampingRatio) / uz);
+      out.practical.push_back(std::abs(*zm - m.dampingRatio) / m.dampingRatio / kDampingResolution);
+      out.details.push_back("mode " + std::to_string(best + 1) + " damping: model " + fmt(100.0 * *zm) + "%, measured " +
+                            fmt(100.0 * m.dampingRatio) + " +- " + fmt(100.0 * uz) + "% (with 5% for the estimator)");
     }
   }
-  return chiStage("impact", r, det, zSig, rel >= kFrequencyResolution);
+  return out;
 }
+
+StageResiduals residualsOf(Stage st, const RigSpec& rig, const StageData& d) {
+  return st == Stage::Static ? staticResiduals(rig, d) : impactResiduals(rig, d);
+}
+
+StageGap stageFrom(Stage st, const StageResiduals& res, double zSig) {
+  double worst = 0.0;
+  for (double x : res.practical) worst = std::max(worst, x);
+  return chiStage(toString(st), res.r, res.details, zSig, worst >= 1.0);
+}
+
+StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig) { return stageFrom(Stage::Static, staticResiduals(rig, d), zSig); }
+StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) { return stageFrom(Stage::Impact, impactResiduals(rig, d), zSig); }
 
 // The shaker records' support fixity against the spring test (never used in their fit):
 // a fixity far from the static value is a gap signal of its own.
@@ -99,9 +138,7 @@ StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double z
                   zSig);
 }
 
-StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig) {
-  return st == Stage::Static ? staticStage(rig, d, zSig) : impactStage(rig, d, zSig);
-}
+StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig) { return stageFrom(st, residualsOf(st, rig, d), zSig); }
 
 RigSpec rigWith(const Session& s, const std::vector<Applied>& fx) {
   RigSpec r = s.rig;
@@ -109,15 +146,16 @@ RigSpec rigWith(const Session& s, const std::vector<Applied>& fx) {
   return r;
 }
 
-// 1-D fit of a rig effect to the static/impact stages in `on` (golden section on its scale).
-double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d, double zSig) {
+double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
+                    std::optional<Measurement> leaveOut) {
   auto cost = [&](double x) {
     const RigSpec rig = rigWith(s, {{&c, effectFromX(x, c)}});
     double chi2 = 0.0;
     try {
       for (Stage st : on) {
-        const StageGap g = stageOf(st, rig, d, zSig);
-        chi2 += g.gap * g.measurements;
+        const StageResiduals res = residualsOf(st, rig, d);
+        for (size_t i = 0; i < res.r.size(); ++i)
+          if (!leaveOut || leaveOut->stage != st || leaveOut->index != i) chi2 += res.r[i] * res.r[i];
       }
     } catch (const std::exception&) {
       return std::numeric_limits<double>::infinity();
@@ -141,6 +179,29 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
     else lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo), c2 = cost(x2);
   }
   return effectFromX(0.5 * (lo + hi), c);
+}
+
+std::vector<Measurement> informativeMeasurements(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d) {
+  std::vector<Measurement> out;
+  for (Stage st : on) {
+    StageResiduals a, b;
+    try {
+      a = residualsOf(st, rigWith(s, {{&c, effectFromX(0.3, c)}}), d);
+      b = residualsOf(st, rigWith(s, {{&c, effectFromX(0.7, c)}}), d);
+    } catch (const std::exception&) {
+      // A value the model refuses (a mechanism): count every measurement of the stage.
+      for (size_t i = 0; i < residualsOf(st, s.rig, d).r.size(); ++i) out.push_back({st, i});
+      continue;
+    }
+    for (size_t i = 0; i < a.r.size(); ++i)
+      if (std::abs(a.r[i] - b.r[i]) > 1e-9 * std::max(1.0, std::abs(a.r[i]))) out.push_back({st, i});
+  }
+  return out;
+}
+
+std::string measurementName(const Measurement& m, const RigSpec& rig, const StageData& d) {
+  const std::string detail = residualsOf(m.stage, rig, d).details.at(m.index);
+  return detail.substr(0, detail.find(':'));
 }
 
 bool hasData(Stage st, const StageData& d) {

@@ -41,6 +41,9 @@ struct FrequencyMeasurement {
   // optional (an impact-test peak: then it is left out with a warning).
   bool optional = false;
   std::string source;
+  // The mode's damping ratio and its standard uncertainty, where the impact test gave one
+  // (0: none). The model calibration fits frequencies only; the diagnosis compares these.
+  double dampingRatio = 0.0, dampingStdError = 0.0;
 };
 
 struct CalibrationMeasurements {

@@ -147,7 +147,7 @@ SessionMeasurements measurementsFromSession(const Session& s, const SessionMeasu
     for (std::size_t k = 0; k < sum.modes.size(); ++k) {
       const ModeEstimate& m = sum.modes[k];
       r.measurements.frequencies.push_back(
-          {m.frequency, m.uncertainty, 0, true, "impact_tests peak " + std::to_string(k + 1)});
+          {m.frequency, m.uncertainty, 0, true, "impact_tests peak " + std::to_string(k + 1), m.dampingRatio, m.dampingUncertainty});
     }
     r.notes.push_back("natural frequencies from " + std::to_string(s.impactTests.size()) + " impact record(s), " +
                       std::to_string(sum.hits.size()) + " hits (uncertainty: standard error over hits)");

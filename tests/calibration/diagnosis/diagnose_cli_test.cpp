@@ -78,6 +78,78 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   fs::remove_all(dir);
 }
 
+// A virtual-lab session of `effects` (a JSON object) at 5% noise: four 2 s shaker records
+// and one hammer hit, written under `dir`.
+fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed) {
+  const fs::path cse = dir / "case.json";
+  std::ofstream(cse) << R"({"name": "diagnosis case", "seed": )" << seed << R"(, "noise_percent": 5, "scope": {"points": 4000},
+    "shaker": {"records": 4, "seed": )" << seed << R"(}, "impact": {"records": 1}, "effects": )" << effects << "}";
+  const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
+                                      (dir / "truth.json").string() + " --force");
+  EXPECT_EQ(g.rc, 0) << g.out;
+  return dir / "s";
+}
+
+// A hull 2.5% heavier than the session says: it lowers the 8.8 Hz sway mode by 1.2% and
+// the 284 Hz leg mode by 0.01%. Only the impact stage sees it, so it is checked by
+// predicting each mode from a fit to the other. A softer leg-hull joint lowers the sway
+// as well, but it would lower the leg mode by far more and the static sway stiffness
+// with it: leaving either out refutes it.
+TEST(DiagnoseCli, HeavierHullIsToldFromAHullJointByTheSecondMode) {
+  const fs::path dir = test::processTempDir("diagnose-hm");
+  const json d = diagnose(vlabSession(dir, R"({"hull_mass": {"factor": 1.025}})", 1).string() +
+                          " --folds 4 --effects hull_mass,leg_hull_joint");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "hull_mass") << v["sentence"];
+  EXPECT_EQ(v["revealing_stage"], "impact");
+  EXPECT_NEAR(candidate(d, "hull_mass")["parameters"]["factor"].get<double>(), 1.025, 0.25 * 0.025);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  EXPECT_FALSE(candidate(d, "leg_hull_joint")["significant"].get<bool>());
+  fs::remove_all(dir);
+}
+
+// A leg-hull joint ten times softer than the demo's (3000 N m/rad): the leg mode moves by
+// 21%, beyond where a nearest-mode match with a cut-off would still pair it; the joint
+// must still be fitted to the static and impact stages together.
+TEST(DiagnoseCli, SoftHullJointIsFittedWhereItsLegModeMovedFar) {
+  const fs::path dir = test::processTempDir("diagnose-shj");
+  const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 3000}})", 1).string() + " --folds 4 --effects leg_hull_joint");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "leg_hull_joint") << v["sentence"];
+  EXPECT_NEAR(candidate(d, "leg_hull_joint")["parameters"]["kr"].get<double>(), 3000.0, 0.25 * 3000.0);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  fs::remove_all(dir);
+}
+
+// Modal damping of 0.75% on the sway mode and 0.5% on the others, where the session's
+// Rayleigh law gives 0.46% and 0.19%: the shaker band cannot see it (alpha and beta give
+// its one mode any damping), the hammer test's damping ratios do. No candidate changes
+// them: the verdict must be unexplained, naming the impact stage, not none.
+TEST(DiagnoseCli, ModalDampingIsRevealedByTheImpactStagesDampingRatios) {
+  const fs::path dir = test::processTempDir("diagnose-md");
+  const json d = diagnose(vlabSession(dir, R"({"modal_damping": {"ratios": [{"mode": 1, "zeta": 0.0075}], "zeta_other": 0.005}})", 1).string() +
+                          " --folds 4 --effects hull_mass,leg_hull_joint");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "unexplained") << v["sentence"];
+  EXPECT_EQ(v["revealing_stage"], "impact");
+  const json& impact = d["baseline"]["stages"]["impact"];
+  EXPECT_TRUE(impact["significant"].get<bool>());
+  bool damping = false;
+  for (const json& line : impact["details"]) damping |= line.get<std::string>().find("damping") != std::string::npos;
+  EXPECT_TRUE(damping) << impact.dump();
+  EXPECT_FALSE(d["baseline"]["stages"]["dynamic"]["significant"].get<bool>());
+  fs::remove_all(dir);
+}
+
+// The null case: no effect in the truth. Every stage, the hammer test's damping ratios
+// included, must be at its noise floor.
+TEST(DiagnoseCli, CleanSessionGivesNone) {
+  const fs::path dir = test::processTempDir("diagnose-null");
+  const json d = diagnose(vlabSession(dir, "{}", 2).string() + " --folds 4 --effects hull_mass,leg_hull_joint,channel_skew");
+  EXPECT_EQ(d["verdict"]["effect"], "none") << d["verdict"]["sentence"];
+  fs::remove_all(dir);
+}
+
 // The thesis's own static tables (Tables 5.3, 5.4) on the specification rig: the built
 // legs sway at about 74% of the model's stiffness. A joint at either end of the legs
 // reproduces that, and the static test alone cannot say which: the verdict must not pick
