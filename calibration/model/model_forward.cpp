@@ -11,11 +11,7 @@ namespace spud::cal {
 
 RigSpec withBlockedSupports(const RigSpec& rig) {
   RigSpec r = rig;
-  for (LegSpec& l : r.legs) {
-    l.support.kx.reset();
-    l.support.ky.reset();
-    l.support.kr.reset();
-  }
+  for (LegSpec& l : r.legs) l.support.kr.reset();
   return r;
 }
 

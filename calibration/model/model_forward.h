@@ -8,8 +8,9 @@
 
 namespace spud::cal {
 
-// The rig as in the leg sway test (thesis 5.2.2): every support blocked (kx, ky, kr
-// rigid), joints, legs, hull and P-delta as in `rig`.
+// The rig as in the leg sway test (thesis 5.2.2): every support's rotational spring
+// blocked (kr rigid). The pivots' translational stiffness (kx, ky), joints, legs, hull and
+// P-delta stay as in `rig`: blocking a spring does not stiffen the pin it turns on.
 RigSpec withBlockedSupports(const RigSpec& rig);
 
 // Hull sway stiffness of `rig` as it is, N/m. Throws spud::NumericalError when K is not

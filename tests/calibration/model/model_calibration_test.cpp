@@ -82,6 +82,21 @@ TEST(ModelForward, BlockedSwayMatchesTheJointCompliantFormula) {
   EXPECT_TRUE(test::relClose(blockedSwayStiffness(r), measuredSway(r), 1e-10));
 }
 
+// Blocking the support springs clamps the pivots' rotation but not their translation: a
+// pivot on a horizontal spring kx adds its compliance in series with its leg's, so three
+// equal legs give 3 / (3 / k0 + 1 / kx).
+TEST(ModelForward, BlockedSwayKeepsThePivotsTranslationalSprings) {
+  RigSpec r = trueRig();
+  r.geometricStiffness = false;
+  for (LegSpec& l : r.legs) {
+    l.A *= 1e4;
+    l.density /= 1e4;
+  }
+  const double k0 = blockedSwayStiffness(r), kx = 2e5;  // N/m per physical leg
+  for (LegSpec& l : r.legs) l.support.kx = kx * l.multiplicity;
+  EXPECT_TRUE(test::relClose(blockedSwayStiffness(r), 3.0 / (3.0 / k0 + 1.0 / kx), 1e-6));
+}
+
 TEST(ModelCalibration, RecoversTheJointStiffnessFromNoiseFreeStaticAndModalData) {
   const RigSpec truth = trueRig();
   CalibrationMeasurements m;
