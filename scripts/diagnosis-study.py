@@ -35,6 +35,13 @@ EFFECTS = {
 }
 
 
+# Effects the shaker records below the interface cannot see (issue 8 asks the verdict to
+# name the stage that reveals them): above the substructure (the hull joint, the hull's
+# mass), a damping law that Rayleigh alpha and beta match on the band's one mode, and
+# friction, which the linear candidates cannot represent.
+SHAKER_BLIND = {"leg_hull_joint", "hull_mass", "modal_damping", "support_friction"}
+
+
 def truth_value(effect, block):
     p = EFFECTS[effect][0]
     if effect == "sensor_mass":
@@ -107,6 +114,30 @@ def main():
               f"{r['kr_before']:.1f} -> {r['kr_after']:.1f} | {r['seconds']:.0f} |")
     hits = sum(1 for r in rows if r["verdict"].split("(")[0] == r["true"])
     print(f"\nverdict = true effect in {hits} of {len(rows)} cases")
+    # Issue 8's acceptance, per case: the verdict names the true effect (or, for an effect
+    # the shaker records cannot see, at least the stage that reveals it), its parameter
+    # within 25%, the held-out shrink >= 50%, the fixity after within 3% of the truth;
+    # null cases give none.
+    print("\n| case | verdict right | parameter within 25% | shrink >= 50% | fixity within 3% |")
+    print("|---|---|---|---|---|")
+    right = full = 0
+    for r in rows:
+        if r["true"] == "none":
+            ok = r["verdict"] == "none"
+            cells = [ok, None, None, None]
+        else:
+            named = r["verdict"].split("(")[0] == r["true"]
+            stage = r["true"] in SHAKER_BLIND and r["verdict"] == "unexplained" and r["revealing_stage"] in ("static", "impact")
+            par = named and r["value"] is not None and r["truth"] and abs(r["value"] / r["truth"] - 1) <= 0.25
+            cells = [named or stage, par if named else None, r["shrink_pct"] >= 50 if named else None,
+                     abs(r["kr_after"] / TRUE_KR - 1) <= 0.03 if named else None]
+        right += bool(cells[0])
+        full += all(c is not False for c in cells) and cells[0]
+        show = ["yes" if c else "-" if c is None else "no" for c in cells]
+        if cells[0] and r["true"] != "none" and r["verdict"] == "unexplained":
+            show[0] = "stage (" + r["revealing_stage"] + ")"
+        print(f"| {r['case']} | " + " | ".join(show) + " |")
+    print(f"\nverdict acceptable in {right} of {len(rows)} cases; every criterion met in {full}")
 
 
 if __name__ == "__main__":

@@ -293,16 +293,23 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   };
 
   // A candidate's total after: every stage counts, at its held-out value where the
-  // candidate changes it, at the baseline where it does not.
+  // candidate changes it, at the baseline where it does not. The shrink is the mean over
+  // the stages whose baseline gap is significant of 1 - z_after / z_before: each such
+  // stage weighs the same, so that closing the impact stage's gap (its peaks are known
+  // to 1e-5, its z runs to 1e8) cannot hide one the candidate leaves open.
   auto totals = [&](CandidateResult& cr) {
-    double before = 0.0, after = 0.0;
+    double before = 0.0, after = 0.0, ratios = 0.0;
+    int significant = 0;
     for (const StageGap& g : rep.stages) {
-      before += std::max(0.0, g.z);
       const auto it = cr.stageZAfter.find(g.stage);
-      after += std::max(0.0, it == cr.stageZAfter.end() ? g.z : it->second);
+      const double za = std::max(0.0, it == cr.stageZAfter.end() ? g.z : it->second);
+      before += std::max(0.0, g.z);
+      after += za;
+      if (g.significant) ratios += za / g.z, ++significant;
     }
     cr.heldoutBefore = before;
     cr.heldoutGap = after;
+    cr.heldoutShrinkPct = significant ? 100.0 * (1.0 - ratios / significant) : before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0;
   };
   // --- Candidates: independent of each other, so they run on `jobs` threads (the model,
   // the records and FFTW's execute are read-only and thread-safe; each fit owns its data).
@@ -318,26 +325,52 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     }
     if (c.affects(Stage::Dynamic) && haveDynamic) {
       const Layout l{c.pinsSupportKr, {&c}};
-      // The library's start (no effect) and the middle of its range: a wrong model's cost
-      // has more than one minimum.
-      const std::vector<std::vector<double>> effectStarts{{c.start}, {effectFromX(0.5, c)}};
+      // The library's start (no effect), the middle of its range and, for a rig change the
+      // static or impact tests see, its fit to them: a wrong model's cost has more than one
+      // minimum, and those tests often pin the effect where the shaker band trades it
+      // against support_kr. The start does not hold it there: the stages stay held out.
+      std::vector<std::vector<double>> effectStarts{{c.start}, {effectFromX(0.5, c)}};
+      std::vector<Stage> rigStages;
+      for (Stage st : {Stage::Static, Stage::Impact})
+        if (c.affects(st) && hasData(st, sd)) rigStages.push_back(st);
+      // That start comes with support_kr at the spring test's value: the hypothesis the
+      // static and impact tests point to, where the baseline's kr absorbed the effect.
+      const bool rigStart = rigEffect && !rigStages.empty() && !informativeMeasurements(s, c, rigStages, sd).empty();
+      if (rigStart) effectStarts.push_back({fitRigEffect(s, c, rigStages, sd)});
+      auto startsFrom = [&](const ident::SubstructureParameters& p) {
+        std::vector<ident::SubstructureParameters> out{p};
+        if (rigStart && !c.pinsSupportKr && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
+          out.push_back(p);
+          out.back().supportKr = dyn.krStatic;
+        }
+        return out;
+      };
       GapSums held;
       double train = 0.0;
       for (int f = 0; f < K; ++f) {
         const auto trainRecs = complement(nrec, folds[static_cast<size_t>(f)]);
-        const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, {baseFold[static_cast<size_t>(f)].p}, effectStarts);
+        const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, startsFrom(baseFold[static_cast<size_t>(f)].p), effectStarts);
         if (const std::string n = convergenceNote(fr, c.name() + ", fold " + std::to_string(f + 1)); !n.empty()) cr.warnings.push_back(n);
         train += fr.chi2 / static_cast<double>(fr.residuals);
         held.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {{&c, fr.effectValues[0]}}, fr.p));
         steps.done(c.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
       }
-      const FitResult all = fitDynamic(dyn, allRecs, l, {}, {baseAll.p}, effectStarts);
+      const FitResult all = fitDynamic(dyn, allRecs, l, {}, startsFrom(baseAll.p), effectStarts);
       if (const std::string n = convergenceNote(all, c.name() + ", every record"); !n.empty()) cr.warnings.push_back(n);
       cr.value = all.effectValues[0];
       cr.stdError = all.effectSe.empty() ? 0.0 : all.effectSe[0];
       cr.supportKrAfter = all.p.supportKr;
       auto near = [](double v, double lo, double hi) { return std::abs(v - lo) <= 0.005 * (hi - lo) || std::abs(v - hi) <= 0.005 * (hi - lo); };
-      if (!c.pinsSupportKr && near(all.p.supportKr, dyn.kr.min, dyn.kr.max)) cr.atBound.push_back("support_kr");
+      // support_kr on a bound ranks the candidate down when the records determine it there
+      // (pushed outside the plausible range); one they leave undetermined (a standard error
+      // beyond a quarter of the range: a soft pivot hides the rotational spring) is a warning.
+      if (!c.pinsSupportKr && near(all.p.supportKr, dyn.kr.min, dyn.kr.max)) {
+        if (all.krSe > 0.0 && all.krSe < 0.25 * (dyn.kr.max - dyn.kr.min))
+          cr.atBound.push_back("support_kr");
+        else
+          cr.warnings.push_back(c.name() + ": support_kr ends on its search bound (" + fmt(all.p.supportKr) + " N m/rad) with a standard error of " +
+                                fmt(all.krSe) + " N m/rad: with this effect the shaker records do not determine it");
+      }
       const double xe = effectToX(cr.value, c);
       if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(c.parameter);
       cr.trainGap = train / K;
@@ -416,9 +449,14 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     }
     totals(cr);
     if (cr.heldoutBefore > o.significanceZ && !cr.stageZAfter.empty()) {
-      cr.heldoutShrinkPct = 100.0 * (1.0 - cr.heldoutGap / cr.heldoutBefore);
-      cr.significant = cr.validated && cr.heldoutBefore - cr.heldoutGap > o.significanceZ && cr.heldoutShrinkPct >= o.minShrinkPct;
+      // An effect whose parameter ends on a search bound is never claimed: at one end the
+      // effect has vanished (a rigid pivot: what shrinks is then only support_kr's standard
+      // error, widened by the extra unknown), at the other it pushes past what is plausible.
+      const bool parameterAtBound = std::find(cr.atBound.begin(), cr.atBound.end(), c.parameter) != cr.atBound.end();
+      cr.significant = cr.validated && !parameterAtBound && cr.heldoutBefore - cr.heldoutGap > o.significanceZ &&
+                       cr.heldoutShrinkPct >= o.minShrinkPct;
     } else {
+      cr.heldoutShrinkPct = 0.0;
       cr.validated = false;
       cr.checkedOn.push_back("(no significant gap, or no held-out data it can change)");
     }

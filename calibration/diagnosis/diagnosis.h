@@ -15,7 +15,8 @@
 //    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent), the
 //    median over the held-out records; a gap also needs gap - floor >= minDynamicExcess.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
-// is 100 (1 - z_after / z_before) over the stages where the baseline gap is significant.
+// is 100 (1 - mean of z_after / z_before) over the stages where the baseline gap is
+// significant, each stage weighing the same.
 #include <atomic>
 #include <functional>
 #include <map>

@@ -60,7 +60,7 @@ Library candidateLibrary(const Session& s, const std::string& wanted) {
   if (want.count("leg_hull_joint"))
     lib.candidates.push_back({"leg_hull_joint", "", "kr", "N m/rad", 3e4, 1e2, 1e7, true, {S::Static, S::Impact}, false, false});
   if (want.count("support_translation"))
-    lib.candidates.push_back({"support_translation", "", "kx", "N/m", 1e7, 1e3, 1e9, true, {S::Impact, S::Dynamic}, false, true});
+    lib.candidates.push_back({"support_translation", "", "kx", "N/m", 1e7, 1e3, 1e9, true, {S::Static, S::Impact, S::Dynamic}, false, true});
   if (want.count("sensor_mass"))
     lib.candidates.push_back({"sensor_mass", "", "mass", "kg", 1e-3, 1e-5, 0.2, true, {S::Impact, S::Dynamic}, false, true});
   if (want.count("hull_mass"))

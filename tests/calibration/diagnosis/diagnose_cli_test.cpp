@@ -121,6 +121,24 @@ TEST(DiagnoseCli, SoftHullJointIsFittedWhereItsLegModeMovedFar) {
   fs::remove_all(dir);
 }
 
+// Support pivots on a horizontal spring of 1e5 N/m (the session restrains them). The
+// leg sway test clamps the support springs' rotation, not the pins' translation, so it
+// shows the pivots' compliance; with the pivot this soft the shaker records no longer
+// determine support_kr (it may end on a bound with a large standard error), which must
+// warn, not rank the candidate behind a hull joint that the held-out sway refutes.
+TEST(DiagnoseCli, SoftSupportPivotsAreFoundFromTheSwayTestAndTheShakerRecords) {
+  const fs::path dir = test::processTempDir("diagnose-st");
+  const json d = diagnose(vlabSession(dir, R"({"support_translation": {"kx": 1e5}})", 1).string() +
+                          " --folds 4 --effects support_translation,leg_hull_joint");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "support_translation") << v["sentence"];
+  EXPECT_TRUE(d["baseline"]["stages"]["static"]["significant"].get<bool>());
+  const json& c = candidate(d, "support_translation");
+  EXPECT_NEAR(c["parameters"]["kx"].get<double>(), 1e5, 0.25e5);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  fs::remove_all(dir);
+}
+
 // Modal damping of 0.75% on the sway mode and 0.5% on the others, where the session's
 // Rayleigh law gives 0.46% and 0.19%: the shaker band cannot see it (alpha and beta give
 // its one mode any damping), the hammer test's damping ratios do. No candidate changes
@@ -151,9 +169,9 @@ TEST(DiagnoseCli, CleanSessionGivesNone) {
 }
 
 // The thesis's own static tables (Tables 5.3, 5.4) on the specification rig: the built
-// legs sway at about 74% of the model's stiffness. A joint at either end of the legs
-// reproduces that, and the static test alone cannot say which: the verdict must not pick
-// one, and must name the tests that would.
+// legs sway at about 74% of the model's stiffness. A joint at either end of the legs, or
+// pivots that translate, reproduce that, and the static test alone cannot say which: the
+// verdict must not pick one, and must name the tests that would.
 TEST(DiagnoseCli, ThesisStaticDataCannotTellAHullJointFromASupportJoint) {
   const json d = diagnose(test::resourcePath("sessions/thesis-static"));
   const json& st = d["baseline"]["stages"]["static"];
@@ -166,7 +184,10 @@ TEST(DiagnoseCli, ThesisStaticDataCannotTellAHullJointFromASupportJoint) {
   EXPECT_NE(std::find(likely.begin(), likely.end(), "leg_support_joint"), likely.end());
   const std::string m = v["discriminating_measurement"].get<std::string>();
   EXPECT_NE(m.find("impact test"), std::string::npos) << m;
-  EXPECT_NE(m.find("leg_support_joint would change and leg_hull_joint would not"), std::string::npos) << m;
+  // Shaker records below the interface would tell them apart: a support joint (and a
+  // pivot that translates, which softens the sway test as well) would change them.
+  EXPECT_NE(m.find("would change and leg_hull_joint would not"), std::string::npos) << m;
+  EXPECT_NE(m.find("leg_support_joint"), std::string::npos) << m;
 }
 
 TEST(DiagnoseCli, BadRequestsAreRefusedWithAMessage) {
