@@ -90,6 +90,15 @@ fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed) 
   return dir / "s";
 }
 
+// Issue 8's acceptance for a found rig effect: the verdict names it, its parameter lies
+// within 25% of the truth and the held-out gap shrinks by at least half.
+void expectFound(const json& d, const std::string& effect, const std::string& parameter, double truth) {
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], effect) << v["sentence"];
+  EXPECT_NEAR(candidate(d, effect)["parameters"][parameter].get<double>(), truth, 0.25 * truth);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+}
+
 // A hull 2.5% heavier than the session says: it lowers the 8.8 Hz sway mode by 1.2% and
 // the 284 Hz leg mode by 0.01%. Only the impact stage sees it, so it is checked by
 // predicting each mode from a fit to the other. A softer leg-hull joint lowers the sway
@@ -99,11 +108,9 @@ TEST(DiagnoseCli, HeavierHullIsToldFromAHullJointByTheSecondMode) {
   const fs::path dir = test::processTempDir("diagnose-hm");
   const json d = diagnose(vlabSession(dir, R"({"hull_mass": {"factor": 1.025}})", 1).string() +
                           " --folds 4 --effects hull_mass,leg_hull_joint");
-  const json& v = d["verdict"];
-  EXPECT_EQ(v["effect"], "hull_mass") << v["sentence"];
-  EXPECT_EQ(v["revealing_stage"], "impact");
-  EXPECT_NEAR(candidate(d, "hull_mass")["parameters"]["factor"].get<double>(), 1.025, 0.25 * 0.025);
-  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  expectFound(d, "hull_mass", "factor", 1.025);
+  EXPECT_NEAR(candidate(d, "hull_mass")["parameters"]["factor"].get<double>(), 1.025, 0.25 * 0.025);  // of the 2.5% change
+  EXPECT_EQ(d["verdict"]["revealing_stage"], "impact");
   EXPECT_FALSE(candidate(d, "leg_hull_joint")["significant"].get<bool>());
   fs::remove_all(dir);
 }
@@ -114,10 +121,7 @@ TEST(DiagnoseCli, HeavierHullIsToldFromAHullJointByTheSecondMode) {
 TEST(DiagnoseCli, SoftHullJointIsFittedWhereItsLegModeMovedFar) {
   const fs::path dir = test::processTempDir("diagnose-shj");
   const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 3000}})", 1).string() + " --folds 4 --effects leg_hull_joint");
-  const json& v = d["verdict"];
-  EXPECT_EQ(v["effect"], "leg_hull_joint") << v["sentence"];
-  EXPECT_NEAR(candidate(d, "leg_hull_joint")["parameters"]["kr"].get<double>(), 3000.0, 0.25 * 3000.0);
-  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  expectFound(d, "leg_hull_joint", "kr", 3000.0);
   fs::remove_all(dir);
 }
 
@@ -130,12 +134,8 @@ TEST(DiagnoseCli, SoftSupportPivotsAreFoundFromTheSwayTestAndTheShakerRecords) {
   const fs::path dir = test::processTempDir("diagnose-st");
   const json d = diagnose(vlabSession(dir, R"({"support_translation": {"kx": 1e5}})", 1).string() +
                           " --folds 4 --effects support_translation,leg_hull_joint");
-  const json& v = d["verdict"];
-  EXPECT_EQ(v["effect"], "support_translation") << v["sentence"];
+  expectFound(d, "support_translation", "kx", 1e5);
   EXPECT_TRUE(d["baseline"]["stages"]["static"]["significant"].get<bool>());
-  const json& c = candidate(d, "support_translation");
-  EXPECT_NEAR(c["parameters"]["kx"].get<double>(), 1e5, 0.25e5);
-  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
   fs::remove_all(dir);
 }
 
