@@ -296,7 +296,9 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   // candidate changes it, at the baseline where it does not. The shrink is the mean over
   // the stages whose baseline gap is significant of 1 - z_after / z_before: each such
   // stage weighs the same, so that closing the impact stage's gap (its peaks are known
-  // to 1e-5, its z runs to 1e8) cannot hide one the candidate leaves open.
+  // to 1e-5, its z runs to 1e8) cannot hide one the candidate leaves open. A stage at its
+  // floor that the candidate's prediction takes above the significance level joins the
+  // mean with z_after / zSig: held-out data it breaks count against it.
   auto totals = [&](CandidateResult& cr) {
     double before = 0.0, after = 0.0, ratios = 0.0;
     int significant = 0;
@@ -306,6 +308,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       before += std::max(0.0, g.z);
       after += za;
       if (g.significant) ratios += za / g.z, ++significant;
+      else if (za > o.significanceZ && za > g.z + o.significanceZ) ratios += za / o.significanceZ, ++significant;
     }
     cr.heldoutBefore = before;
     cr.heldoutGap = after;
