@@ -321,6 +321,10 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     cr.effect = c.effect, cr.channel = c.channel, cr.parameter = c.parameter, cr.unit = c.unit;
     std::vector<Stage> heldStages;
     const bool rigEffect = c.channel.empty();
+    // The static and impact stages with data that the candidate changes.
+    std::vector<Stage> rigStages;
+    for (Stage st : {Stage::Static, Stage::Impact})
+      if (c.affects(st) && hasData(st, sd)) rigStages.push_back(st);
     if (!haveDynamic && !rigEffect) {
       cr.validated = false;
       cr.checkedOn.push_back("none: the session has no shaker records");
@@ -333,9 +337,6 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       // minimum, and those tests often pin the effect where the shaker band trades it
       // against support_kr. The start does not hold it there: the stages stay held out.
       std::vector<std::vector<double>> effectStarts{{c.start}, {effectFromX(0.5, c)}};
-      std::vector<Stage> rigStages;
-      for (Stage st : {Stage::Static, Stage::Impact})
-        if (c.affects(st) && hasData(st, sd)) rigStages.push_back(st);
       // That start comes with support_kr at the spring test's value: the hypothesis the
       // static and impact tests point to, where the baseline's kr absorbed the effect.
       const bool rigStart = rigEffect && !rigStages.empty() && !informativeMeasurements(s, c, rigStages, sd).empty();
@@ -391,37 +392,33 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
         cr.stageZAfter["fixity"] = c.pinsSupportKr ? cr.stageZBefore["fixity"]
                                                    : fixityStage(all.p.supportKr, all.krSe, sd, o.significanceZ).z;
       }
-      for (Stage st : {Stage::Static, Stage::Impact})
-        if (c.affects(st) && hasData(st, sd)) heldStages.push_back(st);
+      heldStages = rigStages;
       cr.mapAfter = gapMap(dyn, {{&c, cr.value}}, all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &rep.map);
     } else {
-      std::vector<Stage> on;
-      for (Stage st : {Stage::Static, Stage::Impact})
-        if (c.affects(st) && hasData(st, sd)) on.push_back(st);
       cr.supportKrAfter = baseAll.p.supportKr;
-      if (on.empty()) {
+      if (rigStages.empty()) {
         cr.validated = false;
         cr.checkedOn.push_back("none: no data of the stages it changes");
         return cr;
       }
-      cr.value = fitRigEffect(s, c, on, sd);
+      cr.value = fitRigEffect(s, c, rigStages, sd);
       const double xe = effectToX(cr.value, c);
       if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(c.parameter);
-      for (Stage st : on) cr.fittedOn.push_back(toString(st));
+      for (Stage st : rigStages) cr.fittedOn.push_back(toString(st));
       // Leave one measurement out: each measurement the effect changes is predicted by a
       // fit to the others (a static sway from the impact frequencies, one mode from the
       // other modes and the sway), so that an effect is checked within a stage too.
-      const std::vector<Measurement> informative = informativeMeasurements(s, c, on, sd);
+      const std::vector<Measurement> informative = informativeMeasurements(s, c, rigStages, sd);
       if (informative.size() >= 2) {
         std::map<Stage, StageResiduals> held;
-        for (Stage st : on) held[st] = residualsOf(st, s.rig, sd);
+        for (Stage st : rigStages) held[st] = residualsOf(st, s.rig, sd);
         for (const Measurement& m : informative) {
-          const double v = fitRigEffect(s, c, on, sd, m);
+          const double v = fitRigEffect(s, c, rigStages, sd, m);
           const StageResiduals pred = residualsOf(m.stage, rigWith(s, {{&c, v}}), sd);
           StageResiduals& h = held[m.stage];
           h.r[m.index] = pred.r[m.index], h.practical[m.index] = pred.practical[m.index], h.details[m.index] = pred.details[m.index];
         }
-        for (Stage st : on) {
+        for (Stage st : rigStages) {
           cr.stageZBefore[toString(st)] = baseZ(st);
           cr.stageZAfter[toString(st)] = stageFrom(st, held[st], o.significanceZ).z;
           cr.checkedOn.push_back(std::string(toString(st)) + " (each measurement predicted from a fit to the others)");
@@ -434,7 +431,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       }
       double chi2 = 0.0, chi2b = 0.0;
       int n = 0;
-      for (Stage st : on) {
+      for (Stage st : rigStages) {
         const StageGap g = stageOf(st, rigWith(s, {{&c, cr.value}}), sd, o.significanceZ);
         chi2 += g.gap * g.measurements, n += g.measurements;
         chi2b += (st == Stage::Static ? baseStatic : baseImpact).gap * g.measurements;

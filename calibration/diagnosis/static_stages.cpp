@@ -108,7 +108,8 @@ StageResiduals impactResiduals(const RigSpec& rig, const StageData& d) {
       out.r.push_back((*zm - m.dampingRatio) / uz);
       out.practical.push_back(std::abs(*zm - m.dampingRatio) / m.dampingRatio / kDampingResolution);
       out.details.push_back("mode " + std::to_string(best + 1) + " damping: model " + fmt(100.0 * *zm) + "%, measured " +
-                            fmt(100.0 * m.dampingRatio) + " +- " + fmt(100.0 * uz) + "% (with 5% for the estimator)");
+                            fmt(100.0 * m.dampingRatio) + " +- " + fmt(100.0 * uz) + "% (with " + fmt(100.0 * kDampingSystematic) +
+                            "% for the estimator)");
     }
   }
   return out;

@@ -33,6 +33,18 @@ const json& candidate(const json& d, const std::string& effect) {
   throw std::runtime_error("no candidate " + effect);
 }
 
+// A virtual-lab session of `effects` (a JSON object) at 5% noise: four 2 s shaker records
+// from force signals `shakerSeed`.. and one hammer hit, written under `dir`.
+fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed, int shakerSeed) {
+  const fs::path cse = dir / "case.json";
+  std::ofstream(cse) << R"({"name": "diagnosis case", "seed": )" << seed << R"(, "noise_percent": 5, "scope": {"points": 4000},
+    "shaker": {"records": 4, "seed": )" << shakerSeed << R"(}, "impact": {"records": 1}, "effects": )" << effects << "}";
+  const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
+                                      (dir / "truth.json").string() + " --force");
+  EXPECT_EQ(g.rc, 0) << g.out;
+  return dir / "s";
+}
+
 // The bundled demo campaign: a leg-to-hull joint of 1e4 N m/rad that session.json omits.
 // It lies above the instrumented substructure: the static and impact stages reveal it and
 // the shaker records cannot (their residual changes with it by nothing).
@@ -57,14 +69,9 @@ TEST(DiagnoseCli, DemoCampaignsHullJointIsFoundFromTheStaticAndImpactStages) {
 // the spring test, which the fixity stage (never fitted) refuses.
 TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   const fs::path dir = test::processTempDir("diagnose-sd");
-  const fs::path cse = dir / "case.json";
-  std::ofstream(cse) << R"({"name": "gyro low-pass", "seed": 3, "noise_percent": 5, "scope": {"points": 4000},
-    "shaker": {"records": 4}, "impact": {"records": 1},
-    "effects": {"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}}})";
-  const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
-                                      (dir / "truth.json").string() + " --force");
-  ASSERT_EQ(g.rc, 0) << g.out;
-  const json d = diagnose((dir / "s").string() + " --folds 4 --effects sensor_dynamics,channel_skew,leg_hull_joint");
+  const fs::path session =
+      vlabSession(dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}})", 3, 1);
+  const json d = diagnose(session.string() + " --folds 4 --effects sensor_dynamics,channel_skew,leg_hull_joint");
   const json& v = d["verdict"];
   EXPECT_EQ(v["effect"], "sensor_dynamics(CH4)") << v["sentence"];
   EXPECT_TRUE(d["baseline"]["stages"]["dynamic"]["significant"].get<bool>());
@@ -76,18 +83,6 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   // 6% so that a regression shows, the shortfall is reported, not hidden.
   EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.06 * kTruthSupportKr);
   fs::remove_all(dir);
-}
-
-// A virtual-lab session of `effects` (a JSON object) at 5% noise: four 2 s shaker records
-// and one hammer hit, written under `dir`.
-fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed) {
-  const fs::path cse = dir / "case.json";
-  std::ofstream(cse) << R"({"name": "diagnosis case", "seed": )" << seed << R"(, "noise_percent": 5, "scope": {"points": 4000},
-    "shaker": {"records": 4, "seed": )" << seed << R"(}, "impact": {"records": 1}, "effects": )" << effects << "}";
-  const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
-                                      (dir / "truth.json").string() + " --force");
-  EXPECT_EQ(g.rc, 0) << g.out;
-  return dir / "s";
 }
 
 // Issue 8's acceptance for a found rig effect: the verdict names it, its parameter lies
@@ -106,7 +101,7 @@ void expectFound(const json& d, const std::string& effect, const std::string& pa
 // with it: leaving either out refutes it.
 TEST(DiagnoseCli, HeavierHullIsToldFromAHullJointByTheSecondMode) {
   const fs::path dir = test::processTempDir("diagnose-hm");
-  const json d = diagnose(vlabSession(dir, R"({"hull_mass": {"factor": 1.025}})", 1).string() +
+  const json d = diagnose(vlabSession(dir, R"({"hull_mass": {"factor": 1.025}})", 1, 1).string() +
                           " --folds 4 --effects hull_mass,leg_hull_joint");
   expectFound(d, "hull_mass", "factor", 1.025);
   EXPECT_NEAR(candidate(d, "hull_mass")["parameters"]["factor"].get<double>(), 1.025, 0.25 * 0.025);  // of the 2.5% change
@@ -120,8 +115,13 @@ TEST(DiagnoseCli, HeavierHullIsToldFromAHullJointByTheSecondMode) {
 // must still be fitted to the static and impact stages together.
 TEST(DiagnoseCli, SoftHullJointIsFittedWhereItsLegModeMovedFar) {
   const fs::path dir = test::processTempDir("diagnose-shj");
-  const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 3000}})", 1).string() + " --folds 4 --effects leg_hull_joint");
-  expectFound(d, "leg_hull_joint", "kr", 3000.0);
+  const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 3000}})", 1, 1).string() + " --folds 4 --effects leg_hull_joint");
+  expectFound(d, "leg_hull_joint", "kr", 3000.0);  // a cut-off made it 89,660
+  // The leg mode's peak at 224 Hz is in the stage, against the model's mode 2 (284 Hz).
+  bool legMode = false;
+  for (const json& line : d["baseline"]["stages"]["impact"]["details"])
+    legMode |= line.get<std::string>().rfind("mode 2: model 284.1 Hz, measured 223.9", 0) == 0;
+  EXPECT_TRUE(legMode) << d["baseline"]["stages"]["impact"].dump();
   fs::remove_all(dir);
 }
 
@@ -132,7 +132,7 @@ TEST(DiagnoseCli, SoftHullJointIsFittedWhereItsLegModeMovedFar) {
 // warn, not rank the candidate behind a hull joint that the held-out sway refutes.
 TEST(DiagnoseCli, SoftSupportPivotsAreFoundFromTheSwayTestAndTheShakerRecords) {
   const fs::path dir = test::processTempDir("diagnose-st");
-  const json d = diagnose(vlabSession(dir, R"({"support_translation": {"kx": 1e5}})", 1).string() +
+  const json d = diagnose(vlabSession(dir, R"({"support_translation": {"kx": 1e5}})", 1, 1).string() +
                           " --folds 4 --effects support_translation,leg_hull_joint");
   expectFound(d, "support_translation", "kx", 1e5);
   EXPECT_TRUE(d["baseline"]["stages"]["static"]["significant"].get<bool>());
@@ -145,7 +145,7 @@ TEST(DiagnoseCli, SoftSupportPivotsAreFoundFromTheSwayTestAndTheShakerRecords) {
 // them: the verdict must be unexplained, naming the impact stage, not none.
 TEST(DiagnoseCli, ModalDampingIsRevealedByTheImpactStagesDampingRatios) {
   const fs::path dir = test::processTempDir("diagnose-md");
-  const json d = diagnose(vlabSession(dir, R"({"modal_damping": {"ratios": [{"mode": 1, "zeta": 0.0075}], "zeta_other": 0.005}})", 1).string() +
+  const json d = diagnose(vlabSession(dir, R"({"modal_damping": {"ratios": [{"mode": 1, "zeta": 0.0075}], "zeta_other": 0.005}})", 1, 1).string() +
                           " --folds 4 --effects hull_mass,leg_hull_joint");
   const json& v = d["verdict"];
   EXPECT_EQ(v["effect"], "unexplained") << v["sentence"];
@@ -163,7 +163,7 @@ TEST(DiagnoseCli, ModalDampingIsRevealedByTheImpactStagesDampingRatios) {
 // included, must be at its noise floor.
 TEST(DiagnoseCli, CleanSessionGivesNone) {
   const fs::path dir = test::processTempDir("diagnose-null");
-  const json d = diagnose(vlabSession(dir, "{}", 2).string() + " --folds 4 --effects hull_mass,leg_hull_joint,channel_skew");
+  const json d = diagnose(vlabSession(dir, "{}", 2, 2).string() + " --folds 4 --effects hull_mass,leg_hull_joint,channel_skew");
   EXPECT_EQ(d["verdict"]["effect"], "none") << d["verdict"]["sentence"];
   fs::remove_all(dir);
 }
