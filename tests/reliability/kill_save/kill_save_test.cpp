@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -103,24 +104,56 @@ int hiddenFiles(const fs::path& dir) {
 
 class KillDuringSave : public ::testing::TestWithParam<Writer> {};
 
+// Seconds one save of `w` takes here, the median of a few: the kill delays scale with it, so
+// the kills land inside and between saves on a fast desktop and on a loaded CI machine alike.
+double secondsPerSave(const Writer& w, const fs::path& dir) {
+  std::vector<double> t;
+  for (int i = 0; i < 7; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    w.write(i % 2, dir);
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(t.begin(), t.begin() + 3, t.end());
+  return t[3];
+}
+
 TEST_P(KillDuringSave, TheFileOnDiskIsAlwaysOneCompleteVersion) {
   const Writer& w = GetParam();
   const fs::path dir = test::processTempDir("killsave") / w.name;
   fs::remove_all(dir);
   fs::create_directories(dir);
+  const double save = secondsPerSave(w, dir);
   w.write(0, dir);
   std::mt19937 rng(20261214);
-  std::uniform_int_distribution<int> delayUs(0, 20000);
+  // Up to three saves' time after the child's first save: kills land in the first, second
+  // or third save that follows, or between two.
+  std::uniform_real_distribution<double> delay(0.0, 3.0 * save);
   const int rounds = 250;
   int killedMidWrite = 0, seen[2] = {0, 0};
   for (int round = 0; round < rounds; ++round) {
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      // Child: save the two versions alternately until killed.
-      for (long i = 0;; ++i) w.write(static_cast<int>(i % 2), dir);
+      // Child: save the two versions alternately until killed, saying once that the first
+      // save is done, so the parent's delay counts from a running writer: on a loaded
+      // machine a new process can wait longer for a core than a whole save takes.
+      ::close(ready[0]);
+      for (long i = 0;; ++i) {
+        w.write(static_cast<int>(i % 2), dir);
+        if (i == 0) {
+          const char c = 'r';
+          (void)!::write(ready[1], &c, 1);
+          ::close(ready[1]);
+        }
+      }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
+    ::close(ready[1]);
+    char c = 0;
+    ASSERT_EQ(::read(ready[0], &c, 1), 1) << "the writer died before its first save";
+    ::close(ready[0]);
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay(rng)));
     ASSERT_EQ(::kill(child, SIGKILL), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
