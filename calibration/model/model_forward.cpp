@@ -1,6 +1,7 @@
 #include "calibration/model/model_forward.h"
 
 #include <Eigen/Cholesky>
+#include <numbers>
 
 #include "core/analysis/frequency_response.h"
 #include "core/analysis/modal.h"
@@ -29,6 +30,6 @@ double swayStiffness(const RigSpec& rig) {
 
 double blockedSwayStiffness(const RigSpec& rig) { return swayStiffness(withBlockedSupports(rig)); }
 
-Eigen::VectorXd naturalFrequenciesHz(const RigSpec& rig) { return modalAnalysis(buildFrameModel(rig)).frequencyHz(); }
+Eigen::VectorXd naturalFrequenciesHz(const RigSpec& rig) { return naturalFrequencies(buildFrameModel(rig)) / (2.0 * std::numbers::pi); }
 
 }  // namespace spud::cal

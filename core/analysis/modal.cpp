@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/model/frame_model.h"
@@ -28,6 +29,20 @@ bool singularStiffness(const Eigen::MatrixXd& K) {
   for (Eigen::Index i = 0; i < D.size(); ++i)
     if (!(D[i] > 1e-11 * std::abs(diag[i]))) return true;
   return false;
+}
+
+// The eigenvalues omega^2 when K and M pass modalAnalysis's checks without needing a mode
+// shape to explain a failure; nothing otherwise.
+std::optional<Eigen::VectorXd> eigenvaluesOfRegularModel(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
+  if (K.rows() == 0 || !K.allFinite() || !M.allFinite()) return std::nullopt;
+  if (Eigen::LLT<Eigen::MatrixXd>(M).info() != Eigen::Success) return std::nullopt;
+  // The tridiagonal QR steps act on the eigenvalues alike with or without the vectors'
+  // rotations, so these are bit for bit modalAnalysis's.
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly | Eigen::Ax_lBx);
+  if (es.info() != Eigen::Success) return std::nullopt;
+  const Eigen::VectorXd& lambda = es.eigenvalues();
+  if (lambda[0] <= 1e-12 * lambda.cwiseAbs().maxCoeff() && (lambda[0] <= 0.0 || singularStiffness(K))) return std::nullopt;
+  return lambda;
 }
 
 }  // namespace
@@ -84,6 +99,11 @@ ModalResult modalAnalysis(const FrameModel& model) {
     modalAnalysis(model.K() - model.Kg(), model.M(), label);  // throws the mechanism message
     throw;
   }
+}
+
+Eigen::VectorXd naturalFrequencies(const FrameModel& model) {
+  if (const auto lambda = eigenvaluesOfRegularModel(model.K(), model.M())) return lambda->cwiseSqrt();
+  return modalAnalysis(model).omega;  // throws what is wrong
 }
 
 }  // namespace spud

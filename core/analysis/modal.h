@@ -22,4 +22,9 @@ ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
                           const std::function<std::string(int)>& dofLabel = {});
 ModalResult modalAnalysis(const FrameModel& model);
 
+// The natural frequencies alone (rad/s, ascending), for fits that compare frequencies
+// only: the same solver's eigenvalues without its eigenvectors, the same numbers as
+// modalAnalysis(model).omega at a third of the cost. The same checks and messages.
+Eigen::VectorXd naturalFrequencies(const FrameModel& model);
+
 }  // namespace spud

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <vector>
 
 #include "core/analysis/modal.h"
 #include "core/model/builtin_rigs.h"
@@ -92,18 +94,37 @@ TEST(RigInput, AFineMeshSoftModeIsNotAMechanismButAFineFreeStructureIs) {
     RigSpec freeRig = r;
     for (LegSpec& l : freeRig.legs) l.support = {0.0, 0.0, 0.0, "free"};
     EXPECT_THROW(modalAnalysis(buildFrameModel(freeRig)), NumericalError) << h;
+    EXPECT_THROW(naturalFrequencies(buildFrameModel(freeRig)), NumericalError) << h;
+    EXPECT_EQ(naturalFrequencies(buildFrameModel(r))[0], fine) << h;  // the soft mode, not a mechanism
+  }
+}
+
+TEST(RigInput, NaturalFrequenciesAloneAreModalAnalysisFrequenciesBitForBit) {
+  // The fits' eigenvalues-only solve must not move any result: the same numbers exactly.
+  RigSpec soft = labRig1to210();
+  for (LegSpec& l : soft.legs) l.support.kr = 5.0;
+  RigSpec fine = labRig1to210();
+  fine.maxElementLength = 0.01;
+  for (const RigSpec& r : {labRig1to210(), soft, fine}) {
+    const FrameModel m = buildFrameModel(r);
+    const Eigen::VectorXd all = modalAnalysis(m).omega, alone = naturalFrequencies(m);
+    ASSERT_EQ(alone.size(), all.size());
+    EXPECT_EQ(alone, all);
   }
 }
 
 TEST(RigInput, FreeStructureIsAMechanismNotANaN) {
   RigSpec r = labRig1to210();
   for (LegSpec& l : r.legs) l.support = {0.0, 0.0, 0.0, "free"};
-  try {
-    modalAnalysis(buildFrameModel(r));
-    FAIL() << "a free structure must be refused";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("mechanism"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("rig.legs[].support"), std::string::npos) << e.what();
+  for (const auto& solve : std::vector<std::function<void(const FrameModel&)>>{
+           [](const FrameModel& m) { modalAnalysis(m); }, [](const FrameModel& m) { naturalFrequencies(m); }}) {
+    try {
+      solve(buildFrameModel(r));
+      FAIL() << "a free structure must be refused";
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("mechanism"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("rig.legs[].support"), std::string::npos) << e.what();
+    }
   }
 }
 
@@ -112,6 +133,7 @@ TEST(RigInput, BucklingAxialLoadIsReported) {
   for (LegSpec& l : r.legs) l.support.kr = 0.0;  // pinned bases: low buckling load
   r.hull.mass = 1e4;                              // 98 kN on tubes that buckle at a few hundred N
   EXPECT_THROW(modalAnalysis(buildFrameModel(r)), NumericalError);
+  EXPECT_THROW(naturalFrequencies(buildFrameModel(r)), NumericalError);
 }
 
 TEST(RigInput, PathsLeavingTheSessionFolderAreRefused) {
