@@ -55,28 +55,7 @@ ident::IdentifyOptions SessionIdentification::options(ident::Domain domain) cons
 }
 
 std::vector<std::size_t> SessionIdentification::recordIndices(const std::set<std::string>& labels) const {
-  const auto& tests = session_.dynamicTests;
-  std::string all;
-  for (const DynamicTestSpec& t : tests) {
-    if (!all.empty()) all += ", ";
-    all += t.label;
-  }
-  for (const std::string& w : labels) {
-    const bool found = std::any_of(tests.begin(), tests.end(), [&](const DynamicTestSpec& t) { return t.label == w; });
-    if (!found) {
-      std::string m = "no shaker record labelled '";
-      m += w;
-      m += "' (the session has ";
-      m += all.empty() ? "none" : all;
-      m += ")";
-      throw InputError("--records", m);
-    }
-  }
-  std::vector<std::size_t> chosen;
-  for (std::size_t i = 0; i < tests.size(); ++i)
-    if (labels.empty() || labels.count(tests[i].label)) chosen.push_back(i);
-  if (chosen.empty()) throw InputError("session.json dynamic_tests", "the session has no shaker record to identify");
-  return chosen;
+  return shakerRecordIndices(session_, labels);
 }
 
 // Each channel's PSD around the substructure's in-band modes against its own quantisation

@@ -1,5 +1,6 @@
 #include "acquisition/substructure/substructure_records.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -83,6 +84,31 @@ ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t i
   r.gyroDifferentiated = plan.gyro;
   if (plan.force >= 0) r.force = row(find(plan.force).values);
   return r;
+}
+
+std::vector<std::size_t> shakerRecordIndices(const Session& s, const std::set<std::string>& labels) {
+  const auto& tests = s.dynamicTests;
+  std::string all;
+  for (const DynamicTestSpec& t : tests) {
+    if (!all.empty()) all += ", ";
+    all += t.label;
+  }
+  for (const std::string& w : labels) {
+    const bool found = std::any_of(tests.begin(), tests.end(), [&](const DynamicTestSpec& t) { return t.label == w; });
+    if (!found) {
+      std::string m = "no shaker record labelled '";
+      m += w;
+      m += "' (the session has ";
+      m += all.empty() ? "none" : all;
+      m += ")";
+      throw InputError("--records", m);
+    }
+  }
+  std::vector<std::size_t> chosen;
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    if (labels.empty() || labels.count(tests[i].label)) chosen.push_back(i);
+  if (chosen.empty()) throw InputError("session.json dynamic_tests", "the session has no shaker record");
+  return chosen;
 }
 
 }  // namespace spud::acq

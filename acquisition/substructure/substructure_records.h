@@ -3,6 +3,7 @@
 // see them: which channels are the interface inputs, the internal outputs and the hull
 // force, and each record imported, conditioned and put on one time base in SI units.
 #include <cstddef>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,10 @@ struct RecordedChannel {
 // `recorded` (optional) receives the interface channels, then the internal ones, as recorded.
 ident::SubstructureRecord loadSubstructureRecord(const Session& s, std::size_t index, const SubstructureSensors& plan,
                                                  std::vector<RecordedChannel>* recorded = nullptr);
+
+// Indices into s.dynamicTests of the records labelled in `labels` (all when empty), in
+// session order. Throws InputError("--records", ...) naming the session's labels for a
+// label it does not have, and when no record is left.
+std::vector<std::size_t> shakerRecordIndices(const Session& s, const std::set<std::string>& labels);
 
 }  // namespace spud::acq

@@ -174,8 +174,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       throw InputError("session.json channels", "the diagnosis needs the hull force channel (quantity \"force\") as its instrument");
     ResidualOptions ro = o.residual;
     ro.skipSeconds = id.skipSeconds;
-    for (size_t i = 0; i < s.dynamicTests.size(); ++i) {
-      if (!o.records.empty() && std::find(o.records.begin(), o.records.end(), s.dynamicTests[i].label) == o.records.end()) continue;
+    for (const size_t i : acq::shakerRecordIndices(s, {o.records.begin(), o.records.end()})) {
       dyn.records.emplace_back(acq::loadSubstructureRecord(s, i, dyn.plan), ro);
       steps.done("read shaker record " + s.dynamicTests[i].label);
     }
