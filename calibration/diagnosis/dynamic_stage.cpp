@@ -101,6 +101,7 @@ class DynamicFit {
     opt.max_num_iterations = d_.fitIterations;
     opt.function_tolerance = 1e-6;
     opt.parameter_tolerance = 1e-6;
+    opt.max_num_line_search_step_size_iterations = 0;
     opt.logging_type = ceres::SILENT;
     ceres::Solver::Summary sum;
     ceres::Solve(opt, &problem, &sum);
