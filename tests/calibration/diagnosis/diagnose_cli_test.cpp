@@ -201,6 +201,10 @@ TEST(DiagnoseCli, BadRequestsAreRefusedWithAMessage) {
   r = test::runCli("diagnose " + demo + " --records F1", "&1");
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.out.find("at least 2 shaker records"), std::string::npos) << r.out;
+  // The file name instead of the record's label: said so, with the labels the session has.
+  r = test::runCli("diagnose " + demo + " --records F01,F2", "&1");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("no shaker record labelled 'F01' (the session has F1, F2, F3"), std::string::npos) << r.out;
 }
 
 }  // namespace
