@@ -36,7 +36,7 @@ fi
 if [ "$what" = all ] || [ "$what" = fuzz ]; then
   echo "reliability: libFuzzer targets in build-fuzz/, ${fuzz_seconds} s each" >&2
   start=$SECONDS
-  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPUDLAB_FUZZ=ON \
+  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DSPUDLAB_FUZZ=ON \
     -DBUILD_TESTING=OFF -DSPUDLAB_BUILD_BENCH=OFF -DSPUDLAB_BUILD_GUI=OFF >/dev/null
   cmake --build build-fuzz --target spudlab_fuzz -j "$jobs"
   shared="$(cmake -L -N build-fuzz | sed -n 's/^SPUDLAB_SHARED_DIR:PATH=//p')"
