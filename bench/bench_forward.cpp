@@ -97,3 +97,32 @@ void BM_SubstructureModalNewmark(benchmark::State& state) {
 BENCHMARK(BM_SubstructureModalNewmark)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+#include "core/analysis/modal.h"
+
+namespace {
+
+// The complete 1:210 model's modes, as the static/impact fits of calibration and
+// diagnosis solve them at every evaluation: all modes with their shapes, against the
+// frequencies alone (naturalFrequencies, the same eigenvalues without the vectors).
+void BM_ModalAnalysisCompleteModel(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  for (auto _ : state) {
+    ModalResult r = modalAnalysis(l.model);
+    benchmark::DoNotOptimize(r.omega.data());
+  }
+  state.counters["dofs"] = static_cast<double>(l.model.dofCount());
+}
+BENCHMARK(BM_ModalAnalysisCompleteModel)->Unit(benchmark::kMillisecond);
+
+void BM_NaturalFrequenciesCompleteModel(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  for (auto _ : state) {
+    Eigen::VectorXd w = naturalFrequencies(l.model);
+    benchmark::DoNotOptimize(w.data());
+  }
+  state.counters["dofs"] = static_cast<double>(l.model.dofCount());
+}
+BENCHMARK(BM_NaturalFrequenciesCompleteModel)->Unit(benchmark::kMillisecond);
+
+}  // namespace

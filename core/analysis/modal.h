@@ -24,7 +24,8 @@ ModalResult modalAnalysis(const FrameModel& model);
 
 // The natural frequencies alone (rad/s, ascending), for fits that compare frequencies
 // only: the same solver's eigenvalues without its eigenvectors, the same numbers as
-// modalAnalysis(model).omega at a third of the cost. The same checks and messages.
+// modalAnalysis(model).omega at two fifths of the cost (BM_NaturalFrequenciesCompleteModel).
+// The same checks and messages.
 Eigen::VectorXd naturalFrequencies(const FrameModel& model);
 
 }  // namespace spud
