@@ -5,6 +5,7 @@ diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink t
 
     scripts/diagnosis-study.py --cli build/app/cli/spudlab-cli --out /tmp/study \
         [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2]
+    scripts/diagnosis-study.py --tables /tmp/study/study.json   # the tables again
 
 Magnitude 1 is the virtual lab's default of each effect; 0 and 2 are milder and
 stronger. Null cases (no effect) run once per seed.
@@ -60,8 +61,9 @@ def run(cmd):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cli", required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--cli")
+    ap.add_argument("--out")
+    ap.add_argument("--tables", help="print the tables of an earlier run's study.json and stop")
     ap.add_argument("--magnitudes", default="1")
     ap.add_argument("--seeds", default="1")
     ap.add_argument("--records", type=int, default=4)
@@ -70,6 +72,12 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--effects", default=",".join(EFFECTS))
     a = ap.parse_args()
+    if a.tables:
+        with open(a.tables) as f:
+            print_tables(json.load(f))
+        return 0
+    if not a.cli or not a.out:
+        ap.error("--cli and --out are needed to run the study")
     os.makedirs(a.out, exist_ok=True)
     cases = []
     for seed in [int(s) for s in a.seeds.split(",")]:
@@ -105,7 +113,39 @@ def main():
         print(json.dumps(row), flush=True)
     with open(os.path.join(a.out, "study.json"), "w") as f:
         json.dump(rows, f, indent=1)
-    # Confusion matrix (true effect -> verdict's effect name without the channel).
+    print_tables(rows)
+
+
+def magnitude_of(case):
+    part = case.split("-")[-2]
+    return part if part.startswith("m") else "-"
+
+
+def print_tables(rows):
+    # Confusion matrix: true effect (rows) against the verdict's effect without its channel,
+    # counted over magnitudes and seeds.
+    verdicts = sorted({r["verdict"].split("(")[0] for r in rows} - {"none", "unexplained"}) + ["none", "unexplained"]
+    truths = [e for e in ["none"] + list(EFFECTS) if any(r["true"] == e for r in rows)]
+    print("\nConfusion matrix (rows: true effect; columns: verdict; cases over magnitudes and seeds)\n")
+    print("| true \\ verdict | " + " | ".join(verdicts) + " |")
+    print("|---|" + "---|" * len(verdicts))
+    for t in truths:
+        counts = [sum(1 for r in rows if r["true"] == t and r["verdict"].split("(")[0] == v) for v in verdicts]
+        print(f"| {t} | " + " | ".join(str(c) if c else "." for c in counts) + " |")
+    # Shrink table: per effect and magnitude, the verdict's held-out shrink and the fixity
+    # after, each seed.
+    mags = sorted({magnitude_of(r["case"]) for r in rows if r["true"] != "none"})
+    print("\nHeld-out shrink % / fixity after (N m/rad, truth 550) per seed\n")
+    print("| effect | " + " | ".join(mags) + " |")
+    print("|---|" + "---|" * len(mags))
+    for t in truths:
+        if t == "none":
+            continue
+        cells = []
+        for m in mags:
+            rs = [r for r in rows if r["true"] == t and magnitude_of(r["case"]) == m]
+            cells.append("; ".join(f"{r['shrink_pct']:.0f} / {r['kr_after']:.0f}" for r in rs) or "-")
+        print(f"| {t} | " + " | ".join(cells) + " |")
     print("\n| case | verdict | stage | parameter (fitted / truth) | held-out shrink % | kr before -> after (truth 550) | s |")
     print("|---|---|---|---|---|---|---|")
     for r in rows:
