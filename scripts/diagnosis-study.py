@@ -41,6 +41,7 @@ EFFECTS = {
 # mass), a damping law that Rayleigh alpha and beta match on the band's one mode, and
 # friction, which the linear candidates cannot represent.
 SHAKER_BLIND = {"leg_hull_joint", "hull_mass", "modal_damping", "support_friction"}
+SIGNIFICANCE_Z = 3.0  # DiagnosisOptions::significanceZ
 
 
 def truth_value(effect, block):
@@ -160,8 +161,15 @@ def print_tables(rows):
     # null cases give none.
     print("\n| case | verdict right | parameter within 25% | shrink >= 50% | fixity within 3% |")
     print("|---|---|---|---|---|")
-    right = full = 0
+    right = full = floor = 0
     for r in rows:
+        # An effect no stage sees above the significance level (z <= 3 everywhere): `none`
+        # is then what the issue asks ("gap at the noise floor"). Counted apart, not as right.
+        unseen = r["true"] != "none" and all(z <= SIGNIFICANCE_Z for z in r["stages_z"].values())
+        if unseen and r["verdict"] == "none":
+            floor += 1
+            print(f"| {r['case']} | floor (none: no stage z > {SIGNIFICANCE_Z:g}) | - | - | - |")
+            continue
         if r["true"] == "none":
             ok = r["verdict"] == "none"
             cells = [ok, None, None, None]
@@ -177,7 +185,8 @@ def print_tables(rows):
         if cells[0] and r["true"] != "none" and r["verdict"] == "unexplained":
             show[0] = "stage (" + r["revealing_stage"] + ")"
         print(f"| {r['case']} | " + " | ".join(show) + " |")
-    print(f"\nverdict acceptable in {right} of {len(rows)} cases; every criterion met in {full}")
+    print(f"\nverdict acceptable in {right} of {len(rows)} cases; every criterion met in {full}; "
+          f"{floor} more cases whose effect no stage sees above the noise floor gave none")
 
 
 if __name__ == "__main__":
