@@ -24,11 +24,10 @@ if [ "$what" = all ] || [ "$what" = sanitize ]; then
     -DSPUDLAB_SANITIZE=address,undefined -DSPUDLAB_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1"
-  # The two end-to-end diagnosis studies take ~5 and ~10 min each under ASan on 2 cores;
-  # they run in the normal suite, and the diagnosis's code (threads included) runs here
-  # through its unit tests and the other diagnose CLI tests.
-  QT_QPA_PLATFORM=offscreen ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
-    -E 'DiagnoseCli\.(DemoCampaignsHullJoint|GyroLowPass)'
+  # The whole suite: the two longest diagnosis cases (DiagnoseCli.DemoCampaignsHullJoint,
+  # GyroLowPass) were left out while they took 5-10 min each here; 54 and 60 s since the
+  # diagnosis's fits dropped Ceres's line search (2026-12-19). The suite: ~10 min on 2 cores.
+  QT_QPA_PLATFORM=offscreen ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800
   unset ASAN_OPTIONS
   echo "reliability: sanitizer build and tests took $((SECONDS - start)) s" >&2
 fi
