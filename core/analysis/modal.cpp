@@ -31,6 +31,15 @@ bool singularStiffness(const Eigen::MatrixXd& K) {
   return false;
 }
 
+// The eigenvalues carry an absolute error of about eps * lambda_max, so a mode below
+// 1e-12 lambda_max may be zero. A fine mesh puts a real soft mode there too (the highest
+// element modes grow like 1/h^4: the 1:210 rig's 8.8 Hz sway mode sits at 6e-13 lambda_max
+// with 4 mm elements), so such a mode is a mechanism only when K itself has a zero pivot.
+// A zero or negative eigenvalue is a mechanism or a buckled structure.
+bool mechanismOrBuckled(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& K) {
+  return lambda[0] <= 1e-12 * lambda.cwiseAbs().maxCoeff() && (lambda[0] <= 0.0 || singularStiffness(K));
+}
+
 // The eigenvalues omega^2 when K and M pass modalAnalysis's checks without needing a mode
 // shape to explain a failure; nothing otherwise.
 std::optional<Eigen::VectorXd> eigenvaluesOfRegularModel(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
@@ -41,7 +50,7 @@ std::optional<Eigen::VectorXd> eigenvaluesOfRegularModel(const Eigen::MatrixXd& 
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly | Eigen::Ax_lBx);
   if (es.info() != Eigen::Success) return std::nullopt;
   const Eigen::VectorXd& lambda = es.eigenvalues();
-  if (lambda[0] <= 1e-12 * lambda.cwiseAbs().maxCoeff() && (lambda[0] <= 0.0 || singularStiffness(K))) return std::nullopt;
+  if (mechanismOrBuckled(lambda, K)) return std::nullopt;
   return lambda;
 }
 
@@ -63,13 +72,8 @@ ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
   if (es.info() != Eigen::Success) throw NumericalError("the eigenvalue solver did not converge");
   const Eigen::VectorXd lambda = es.eigenvalues();
   const double scale = lambda.cwiseAbs().maxCoeff();
-  // The eigenvalues carry an absolute error of about eps * lambda_max, so a mode below
-  // 1e-12 lambda_max may be zero. A fine mesh puts a real soft mode there too (the highest
-  // element modes grow like 1/h^4: the 1:210 rig's 8.8 Hz sway mode sits at 6e-13 lambda_max
-  // with 4 mm elements), so such a mode is a mechanism only when K itself has a zero pivot.
-  // A zero or negative eigenvalue is a mechanism or a buckled structure; report the DOF that
-  // moves most in that mode.
-  if (lambda[0] <= 1e-12 * scale && (lambda[0] <= 0.0 || singularStiffness(K))) {
+  // Report the DOF that moves most in the zero or negative mode.
+  if (mechanismOrBuckled(lambda, K)) {
     Eigen::Index worst = 0;
     es.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
     std::ostringstream m;
