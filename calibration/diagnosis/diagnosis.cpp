@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <numeric>
 #include <sstream>
@@ -29,13 +30,6 @@ std::vector<std::vector<int>> makeFolds(int n, int k, std::uint64_t seed) {
   std::vector<std::vector<int>> folds(static_cast<size_t>(k));
   for (int i = 0; i < n; ++i) folds[static_cast<size_t>(i % k)].push_back(idx[static_cast<size_t>(i)]);
   return folds;
-}
-
-std::vector<int> complement(int n, const std::vector<int>& held) {
-  std::vector<int> out;
-  for (int i = 0; i < n; ++i)
-    if (std::find(held.begin(), held.end(), i) == held.end()) out.push_back(i);
-  return out;
 }
 
 GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std::vector<StageGap>& stages) {
@@ -103,6 +97,10 @@ class Steps {
  public:
   explicit Steps(const DiagnosisOptions& o) : o_(o) {}
   void setTotal(long total) { total_ = total; }
+  void addToTotal(long more) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    total_ += more;
+  }
   void checkCancel() const {
     if (o_.cancel && o_.cancel->load()) throw DiagnosisCancelled();
   }
@@ -120,11 +118,51 @@ class Steps {
   long done_ = 0, total_ = 0;
 };
 
+// Runs fn(0), ..., fn(n - 1) on `jobs` threads; the first exception any call threw is
+// rethrown once all have stopped.
+void parallelFor(size_t n, int jobs, const std::function<void(size_t)>& fn) {
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto worker = [&] {
+    for (size_t i = next++; i < n; i = next++) {
+      try {
+        fn(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The ranking of hypotheses: significant first; then those whose fit did not end on a
+// search bound (one that did is pushing outside the plausible range); then by held-out
+// shrink; then by the information criterion's gain.
+bool ranksBefore(const CandidateResult& a, const CandidateResult& b) {
+  if (a.significant != b.significant) return a.significant;
+  if (a.atBound.empty() != b.atBound.empty()) return a.atBound.empty();
+  if (a.heldoutShrinkPct != b.heldoutShrinkPct) return a.heldoutShrinkPct > b.heldoutShrinkPct;
+  return a.bic - a.bicBaseline < b.bic - b.bicBaseline;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> DiagnosisReport::allWarnings() const {
   std::vector<std::string> all = warnings;
-  for (const CandidateResult& c : candidates) all.insert(all.end(), c.warnings.begin(), c.warnings.end());
+  for (const auto* list : {&candidates, &pairs})
+    for (const CandidateResult& c : *list) all.insert(all.end(), c.warnings.begin(), c.warnings.end());
   return all;
 }
 
@@ -287,210 +325,78 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   rep.stages = {baseStatic, baseImpact, dynStage};
   if (haveDynamic && sd.springKr) rep.stages.push_back(fixityStage(baseAll.p.supportKr, baseAll.krSe, sd, o.significanceZ));
   rep.location = locate(s, rep.map, rep.stages);
-  auto baseZ = [&](Stage st) {
-    return st == Stage::Static ? baseStatic.z : st == Stage::Impact ? baseImpact.z : dynStage.z;
-  };
 
-  // A candidate's total after: every stage counts, at its held-out value where the
-  // candidate changes it, at the baseline where it does not. The shrink is the mean over
-  // the stages whose baseline gap is significant of 1 - z_after / z_before: each such
-  // stage weighs the same, so that closing the impact stage's gap (its peaks are known
-  // to 1e-5, its z runs to 1e8) cannot hide one the candidate leaves open. A stage at its
-  // floor that the candidate's prediction takes above the significance level joins the
-  // mean with z_after / zSig: held-out data it breaks count against it.
-  auto totals = [&](CandidateResult& cr) {
-    double before = 0.0, after = 0.0, ratios = 0.0;
-    int significant = 0;
-    for (const StageGap& g : rep.stages) {
-      const auto it = cr.stageZAfter.find(g.stage);
-      const double za = std::max(0.0, it == cr.stageZAfter.end() ? g.z : it->second);
-      before += std::max(0.0, g.z);
-      after += za;
-      if (g.significant) ratios += za / g.z, ++significant;
-      else if (za > o.significanceZ && za > g.z + o.significanceZ) ratios += za / o.significanceZ, ++significant;
-    }
-    cr.heldoutBefore = before;
-    cr.heldoutGap = after;
-    cr.heldoutShrinkPct = significant ? 100.0 * (1.0 - ratios / significant) : before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0;
-  };
+  Baseline base;
+  base.session = &s;
+  base.options = &o;
+  base.stageData = &sd;
+  base.dynamic = &dyn;
+  base.haveDynamic = haveDynamic;
+  base.folds = folds;
+  base.all = baseAll;
+  base.fold = baseFold;
+  base.stages = rep.stages;
+  base.map = rep.map;
+  base.stepDone = [&steps](const std::string& what) { steps.done(what); };
   // --- Candidates: independent of each other, so they run on `jobs` threads (the model,
   // the records and FFTW's execute are read-only and thread-safe; each fit owns its data).
-  auto evaluate = [&](const Candidate& c) {
-    CandidateResult cr;
-    cr.effect = c.effect, cr.channel = c.channel, cr.parameter = c.parameter, cr.unit = c.unit;
-    std::vector<Stage> heldStages;
-    const bool rigEffect = c.channel.empty();
-    // The static and impact stages with data that the candidate changes.
-    std::vector<Stage> rigStages;
-    for (Stage st : {Stage::Static, Stage::Impact})
-      if (c.affects(st) && hasData(st, sd)) rigStages.push_back(st);
-    if (!haveDynamic && !rigEffect) {
-      cr.validated = false;
-      cr.checkedOn.push_back("none: the session has no shaker records");
-      return cr;
-    }
-    if (c.affects(Stage::Dynamic) && haveDynamic) {
-      const Layout l{c.pinsSupportKr, {&c}};
-      // The library's start (no effect), the middle of its range and, for a rig change the
-      // static or impact tests see, its fit to them: a wrong model's cost has more than one
-      // minimum, and those tests often pin the effect where the shaker band trades it
-      // against support_kr. The start does not hold it there: the stages stay held out.
-      std::vector<std::vector<double>> effectStarts{{c.start}, {effectFromX(0.5, c)}};
-      // That start comes with support_kr at the spring test's value: the hypothesis the
-      // static and impact tests point to, where the baseline's kr absorbed the effect.
-      const bool rigStart = rigEffect && !rigStages.empty() && !informativeMeasurements(s, c, rigStages, sd).empty();
-      if (rigStart) effectStarts.push_back({fitRigEffect(s, c, rigStages, sd)});
-      auto startsFrom = [&](const ident::SubstructureParameters& p) {
-        std::vector<ident::SubstructureParameters> out{p};
-        if (rigStart && !c.pinsSupportKr && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
-          out.push_back(p);
-          out.back().supportKr = dyn.krStatic;
-        }
-        return out;
-      };
-      GapSums held;
-      double train = 0.0;
-      for (int f = 0; f < K; ++f) {
-        const auto trainRecs = complement(nrec, folds[static_cast<size_t>(f)]);
-        const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, startsFrom(baseFold[static_cast<size_t>(f)].p), effectStarts);
-        if (const std::string n = convergenceNote(fr, c.name() + ", fold " + std::to_string(f + 1)); !n.empty()) cr.warnings.push_back(n);
-        train += fr.chi2 / static_cast<double>(fr.residuals);
-        held.add(dynamicGap(dyn, folds[static_cast<size_t>(f)], {{&c, fr.effectValues[0]}}, fr.p));
-        steps.done(c.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
-      }
-      const FitResult all = fitDynamic(dyn, allRecs, l, {}, startsFrom(baseAll.p), effectStarts);
-      if (const std::string n = convergenceNote(all, c.name() + ", every record"); !n.empty()) cr.warnings.push_back(n);
-      cr.value = all.effectValues[0];
-      cr.stdError = all.effectSe.empty() ? 0.0 : all.effectSe[0];
-      cr.supportKrAfter = all.p.supportKr;
-      auto near = [](double v, double lo, double hi) { return std::abs(v - lo) <= 0.005 * (hi - lo) || std::abs(v - hi) <= 0.005 * (hi - lo); };
-      // support_kr on a bound ranks the candidate down when the records determine it there
-      // (pushed outside the plausible range); one they leave undetermined (a standard error
-      // beyond a quarter of the range: a soft pivot hides the rotational spring) is a warning.
-      if (!c.pinsSupportKr && near(all.p.supportKr, dyn.kr.min, dyn.kr.max)) {
-        if (all.krSe > 0.0 && all.krSe < 0.25 * (dyn.kr.max - dyn.kr.min))
-          cr.atBound.push_back("support_kr");
-        else
-          cr.warnings.push_back(c.name() + ": support_kr ends on its search bound (" + fmt(all.p.supportKr) + " N m/rad) with a standard error of " +
-                                fmt(all.krSe) + " N m/rad: with this effect the shaker records do not determine it");
-      }
-      const double xe = effectToX(cr.value, c);
-      if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(c.parameter);
-      cr.trainGap = train / K;
-      const double n = static_cast<double>(all.residuals);
-      cr.bic = n * std::log(all.chi2 / n) + l.size() * std::log(n);
-      cr.bicBaseline = n * std::log(baseAll.chi2 / n) + baseLayout.size() * std::log(n);
-      cr.fittedOn.push_back("dynamic");
-      cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records)");
-      cr.stageZBefore["dynamic"] = dynStage.z;
-      cr.stageZAfter["dynamic"] = held.medianZ();
-      if (sd.springKr) {
-        cr.stageZBefore["fixity"] = fixityStage(baseAll.p.supportKr, baseAll.krSe, sd, o.significanceZ).z;
-        // A candidate that holds support_kr at the spring test's value agrees with it by
-        // construction: its check is whether the shaker records then fit (the dynamic stage).
-        cr.stageZAfter["fixity"] = c.pinsSupportKr ? cr.stageZBefore["fixity"]
-                                                   : fixityStage(all.p.supportKr, all.krSe, sd, o.significanceZ).z;
-      }
-      heldStages = rigStages;
-      cr.mapAfter = gapMap(dyn, {{&c, cr.value}}, all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &rep.map);
-    } else {
-      cr.supportKrAfter = baseAll.p.supportKr;
-      if (rigStages.empty()) {
-        cr.validated = false;
-        cr.checkedOn.push_back("none: no data of the stages it changes");
-        return cr;
-      }
-      cr.value = fitRigEffect(s, c, rigStages, sd);
-      const double xe = effectToX(cr.value, c);
-      if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(c.parameter);
-      for (Stage st : rigStages) cr.fittedOn.push_back(toString(st));
-      // Leave one measurement out: each measurement the effect changes is predicted by a
-      // fit to the others (a static sway from the impact frequencies, one mode from the
-      // other modes and the sway), so that an effect is checked within a stage too.
-      const std::vector<Measurement> informative = informativeMeasurements(s, c, rigStages, sd);
-      if (informative.size() >= 2) {
-        std::map<Stage, StageResiduals> held;
-        for (Stage st : rigStages) held[st] = residualsOf(st, s.rig, sd);
-        for (const Measurement& m : informative) {
-          const double v = fitRigEffect(s, c, rigStages, sd, m);
-          const StageResiduals pred = residualsOf(m.stage, rigWith(s, {{&c, v}}), sd);
-          StageResiduals& h = held[m.stage];
-          h.r[m.index] = pred.r[m.index], h.practical[m.index] = pred.practical[m.index], h.details[m.index] = pred.details[m.index];
-        }
-        for (Stage st : rigStages) {
-          cr.stageZBefore[toString(st)] = baseZ(st);
-          cr.stageZAfter[toString(st)] = stageFrom(st, held[st], o.significanceZ).z;
-          cr.checkedOn.push_back(std::string(toString(st)) + " (each measurement predicted from a fit to the others)");
-        }
-      } else {
-        cr.validated = false;
-        cr.checkedOn.push_back(informative.empty() ? std::string("none: no measurement changes with it")
-                                                   : "none: only one measurement changes with it (" +
-                                                         measurementName(informative[0], s.rig, sd) + ")");
-      }
-      double chi2 = 0.0, chi2b = 0.0;
-      int n = 0;
-      for (Stage st : rigStages) {
-        const StageGap g = stageOf(st, rigWith(s, {{&c, cr.value}}), sd, o.significanceZ);
-        chi2 += g.gap * g.measurements, n += g.measurements;
-        chi2b += (st == Stage::Static ? baseStatic : baseImpact).gap * g.measurements;
-      }
-      cr.trainGap = n ? chi2 / n : 0.0;
-      cr.bic = chi2 + std::log(std::max(n, 1));
-      cr.bicBaseline = chi2b;
-    }
-    // Stages the fit never saw, predicted with the fitted value.
-    for (Stage st : heldStages) {
-      const StageGap g = stageOf(st, rigWith(s, {{&c, cr.value}}), sd, o.significanceZ);
-      cr.stageZBefore[toString(st)] = baseZ(st);
-      cr.stageZAfter[toString(st)] = g.z;
-      cr.checkedOn.push_back(std::string(toString(st)) + " (never fitted)");
-    }
-    totals(cr);
-    if (cr.heldoutBefore > o.significanceZ && !cr.stageZAfter.empty()) {
-      // An effect whose parameter ends on a search bound is never claimed: at one end the
-      // effect has vanished (a rigid pivot: what shrinks is then only support_kr's standard
-      // error, widened by the extra unknown), at the other it pushes past what is plausible.
-      const bool parameterAtBound = std::find(cr.atBound.begin(), cr.atBound.end(), c.parameter) != cr.atBound.end();
-      cr.significant = cr.validated && !parameterAtBound && cr.heldoutBefore - cr.heldoutGap > o.significanceZ &&
-                       cr.heldoutShrinkPct >= o.minShrinkPct;
-    } else {
-      cr.heldoutShrinkPct = 0.0;
-      cr.validated = false;
-      cr.checkedOn.push_back("(no significant gap, or no held-out data it can change)");
-    }
-    return cr;
-  };
-  rep.candidates.resize(lib.candidates.size());
-  std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto worker = [&] {
-    for (size_t i = next++; i < lib.candidates.size(); i = next++) {
-      try {
-        steps.checkCancel();
-        rep.candidates[i] = evaluate(lib.candidates[i]);
-        steps.done(lib.candidates[i].name() + ": done");
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
   const int jobs = std::clamp(o.jobs, 1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  std::stable_sort(rep.candidates.begin(), rep.candidates.end(), [](const CandidateResult& a, const CandidateResult& b) {
-    if (a.significant != b.significant) return a.significant;
-    // A fit that ended on a search bound is pushing outside the plausible range: it ranks
-    // after those that did not.
-    if (a.atBound.empty() != b.atBound.empty()) return a.atBound.empty();
-    if (a.heldoutShrinkPct != b.heldoutShrinkPct) return a.heldoutShrinkPct > b.heldoutShrinkPct;
-    return a.bic - a.bicBaseline < b.bic - b.bicBaseline;
+  rep.candidates.resize(lib.candidates.size());
+  parallelFor(lib.candidates.size(), jobs, [&](size_t i) {
+    steps.checkCancel();
+    rep.candidates[i] = evaluateHypothesis(base, {&lib.candidates[i]});
+    steps.done(lib.candidates[i].name() + ": done");
   });
+  std::stable_sort(rep.candidates.begin(), rep.candidates.end(), ranksBefore);
+  auto libraryCandidate = [&](const std::string& name) -> const Candidate* {
+    for (const Candidate& c : lib.candidates)
+      if (c.name() == name) return &c;
+    return nullptr;
+  };
+
+  // --- Greedy pairs: when the best single candidate leaves a stage's gap open, it is fitted
+  // again together with each other candidate. The best one is the first validated
+  // candidate that shrinks the held-out gap at all with its parameter inside its range.
+  const CandidateResult* anchor = nullptr;
+  for (const CandidateResult& c : rep.candidates)
+    if (c.validated && !c.fittedOn.empty() && c.heldoutShrinkPct > 0.0 &&
+        std::find(c.atBound.begin(), c.atBound.end(), c.parameter) == c.atBound.end()) {
+      anchor = &c;
+      break;
+    }
+  const bool baselineGap = std::any_of(rep.stages.begin(), rep.stages.end(), [](const StageGap& g) { return g.significant; });
+  if (baselineGap && anchor && !anchor->openAfter.empty()) {
+    const Candidate* first = libraryCandidate(anchor->name());
+    const AnchorStart start{first, anchor->value, anchor->supportKrAfter};
+    std::vector<const Candidate*> partners;
+    long more = 0;
+    for (const Candidate& c : lib.candidates) {
+      const bool shaker = c.affects(Stage::Dynamic) && haveDynamic;
+      const bool rig = (c.affects(Stage::Static) && hasData(Stage::Static, sd)) || (c.affects(Stage::Impact) && hasData(Stage::Impact, sd));
+      if (&c == first || (!shaker && !rig) || (!haveDynamic && !c.channel.empty())) continue;
+      partners.push_back(&c);
+      more += (shaker || (first->affects(Stage::Dynamic) && haveDynamic)) ? K + 1 : 1;
+    }
+    steps.addToTotal(more);
+    rep.pairs.resize(partners.size());
+    parallelFor(partners.size(), jobs, [&](size_t i) {
+      steps.checkCancel();
+      rep.pairs[i] = evaluateHypothesis(base, {first, partners[i]}, &start);
+      steps.done(rep.pairs[i].name() + ": done");
+    });
+    // A pair is named only when it explains significantly more than its first effect
+    // alone, by the tests a single effect must pass against the baseline, applied to what
+    // the first effect left: the held-out total lower by more than the significance level,
+    // and at least minShrinkPct of the remaining shrink gained.
+    const double left = 100.0 - anchor->heldoutShrinkPct;
+    for (CandidateResult& p : rep.pairs)
+      p.beatsSingle = p.significant && p.heldoutGap < anchor->heldoutGap - o.significanceZ &&
+                      p.heldoutShrinkPct - anchor->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left;
+    std::stable_sort(rep.pairs.begin(), rep.pairs.end(), [](const CandidateResult& a, const CandidateResult& b) {
+      if (a.beatsSingle != b.beatsSingle) return a.beatsSingle;
+      return ranksBefore(a, b);
+    });
+  }
 
   // --- Verdict.
   auto& v = rep.verdict;
@@ -502,6 +408,43 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   if (!anyGap) {
     v.effect = "none";
     v.sentence = "No gap: every stage agrees with the model within its noise floor.";
+    return rep;
+  }
+  if (!rep.pairs.empty() && rep.pairs.front().beatsSingle) {
+    const CandidateResult& p = rep.pairs.front();
+    v.effect = p.name();
+    v.heldoutShrinkPct = p.heldoutShrinkPct;
+    v.supportKrAfter = p.supportKrAfter;
+    const double tol = 100.0 * o.significanceZ / std::max(p.heldoutBefore, 1e-9);
+    for (const CandidateResult& q : rep.pairs)
+      if (&q != &p && q.beatsSingle && std::abs(q.heldoutShrinkPct - p.heldoutShrinkPct) <= tol) v.equallyLikely.push_back(q.name());
+    // Pairs that explain the data equally: a stage one changes and the other does not.
+    auto changes = [&](const CandidateResult& c, Stage st) {
+      const Candidate* a = libraryCandidate(c.first().name());
+      const Candidate* b = libraryCandidate(c.also.front().name());
+      return (a && a->affects(st)) || (b && b->affects(st));
+    };
+    for (const std::string& name : v.equallyLikely)
+      for (const CandidateResult& q : rep.pairs)
+        if (q.name() == name && !v.discriminatingMeasurement)
+          for (Stage st : {Stage::Dynamic, Stage::Impact, Stage::Static})
+            if (changes(p, st) != changes(q, st) && !v.discriminatingMeasurement)
+              v.discriminatingMeasurement = std::string("the ") + toString(st) + " test: " + (changes(p, st) ? p.name() : q.name()) +
+                                            " changes it, " + (changes(p, st) ? q.name() : p.name()) + " does not";
+    if (!v.equallyLikely.empty() && !v.discriminatingMeasurement)
+      v.discriminatingMeasurement = "none of the stages tells them apart: a sensor at the location where their mode-shape changes differ";
+    const CandidateResult& single = *anchor;
+    auto with = [](const EffectFit& e) { return e.name() + " (" + e.parameter + " = " + fmt(e.value) + (e.unit.empty() ? "" : " " + e.unit) + ")"; };
+    std::ostringstream sent;
+    sent << "The gap (" << v.revealingStage << " stage) is explained by two effects together, "
+         << with(p.first()) << " and " << with(p.also.front())
+         << ": no single candidate closes it (" << single.name() << " alone shrinks the held-out gap by " << fmt(single.heldoutShrinkPct)
+         << "% and leaves the " << joined(single.openAfter) << " stage" << (single.openAfter.size() > 1 ? "s" : "")
+         << " open); together they shrink it by " << fmt(p.heldoutShrinkPct) << "%";
+    if (p.supportKrAfter > 0) sent << " and the support fixity becomes " << fmt(p.supportKrAfter) << " N m/rad";
+    sent << ".";
+    if (!v.equallyLikely.empty()) sent << " Equally consistent with the data: " << joined(v.equallyLikely) << "; to tell them apart: " << *v.discriminatingMeasurement << ".";
+    v.sentence = sent.str();
     return rep;
   }
   const CandidateResult* top = rep.candidates.empty() || !rep.candidates.front().significant ? nullptr : &rep.candidates.front();

@@ -91,9 +91,20 @@ struct GapLocation {
   std::string region;
 };
 
-struct CandidateResult {
+// One effect of a hypothesis with its fitted parameter.
+struct EffectFit {
   std::string effect, channel, parameter, unit;
   double value = 0.0, stdError = 0.0;
+  std::string name() const { return channel.empty() ? effect : effect + "(" + channel + ")"; }
+};
+
+// A hypothesis, the session's model plus one effect (a candidate) or two (a pair), and how
+// it did on the data its fits never saw.
+struct CandidateResult {
+  // The (first) effect.
+  std::string effect, channel, parameter, unit;
+  double value = 0.0, stdError = 0.0;
+  std::vector<EffectFit> also;  // a pair's second effect (empty for a single effect)
   std::vector<std::string> fittedOn, checkedOn;  // stages
   double trainGap = 0.0, heldoutGap = 0.0;       // held-out: total z after
   double heldoutBefore = 0.0;                    // the baseline's total z on the same data
@@ -105,8 +116,20 @@ struct CandidateResult {
   std::vector<std::string> atBound;  // fitted unknowns that ended at a search bound (support_kr, the effect's)
   std::vector<std::string> warnings;  // fits that stopped at their iteration limit, with the values there
   std::map<std::string, double> stageZAfter, stageZBefore;
+  // Stages whose held-out gap is still significant with the hypothesis (statistically and
+  // above the stage's resolution): empty when it closes the gap.
+  std::vector<std::string> openAfter;
+  // A pair only: it explains significantly more of the held-out gap than its first effect
+  // alone (what the verdict needs before it names two effects).
+  bool beatsSingle = false;
   std::vector<MapCell> mapAfter;
-  std::string name() const { return channel.empty() ? effect : effect + "(" + channel + ")"; }
+  // "effect", "effect(channel)"; a pair: "first+second".
+  EffectFit first() const { return {effect, channel, parameter, unit, value, stdError}; }
+  std::string name() const {
+    std::string n = first().name();
+    for (const EffectFit& e : also) n += "+" + e.name();
+    return n;
+  }
 };
 
 struct DiagnosisReport {
@@ -119,9 +142,12 @@ struct DiagnosisReport {
   int krScatterDof = 0;
   double supportKrStatic = 0.0, supportKrBefore = 0.0;
   std::vector<CandidateResult> candidates;  // best first
+  // Greedy pairs, tried when no single candidate closes the gap: the best single candidate
+  // with each other one, fitted jointly and checked on the same held-out data; best first.
+  std::vector<CandidateResult> pairs;
   std::vector<NotTested> notTested;
   struct Verdict {
-    std::string effect;  // "<name>", "none" or "unexplained"
+    std::string effect;  // "<name>", "<first>+<second>" (a pair), "none" or "unexplained"
     std::string sentence;
     double heldoutShrinkPct = 0.0;
     double supportKrBefore = 0.0, supportKrAfter = 0.0;

@@ -2,6 +2,7 @@
 // Internals of the diagnosis shared by its files: the dynamic (shaker) stage's model,
 // fits and gap sums (dynamic_stage.cpp) and the static, impact and fixity stages
 // (static_stages.cpp). Not an API: diagnosis.h is.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -202,9 +203,48 @@ std::vector<Measurement> informativeMeasurements(const Session& s, const Candida
 // "sway stiffness (supports blocked)", "mode 2", ...
 std::string measurementName(const Measurement& m, const RigSpec& rig, const StageData& d);
 // 1-D least-squares fit of a rig effect to the measurements of the stages in `on`, all of
-// them or all but `leaveOut` (a coarse scan, then golden section on the effect's scale).
+// them or all but `leaveOut` (a coarse scan, then golden section on the effect's scale),
+// with the effects `fixed` applied at their values.
 double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
-                    std::optional<Measurement> leaveOut = std::nullopt);
+                    std::optional<Measurement> leaveOut = std::nullopt, const std::vector<Applied>& fixed = {});
+// Rig effects fitted together the same way: one is fitRigEffect; two alternate 1-D fits,
+// each with the other held at its latest value, until neither moves (at most 6 rounds).
+std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
+                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed);
 std::string fmt(double v);
+
+// ---------------------------------------------------------------------------------------
+// Hypotheses (hypothesis.cpp): the session's model plus one or two candidate effects,
+// fitted where the effects are visible and checked on what the fits never saw.
+
+// The record indices 0..n-1 not in `held`.
+std::vector<int> complement(int n, const std::vector<int>& held);
+
+// What the baseline (the session's model as it is) leaves for the hypotheses to beat.
+struct Baseline {
+  const Session* session = nullptr;
+  const DiagnosisOptions* options = nullptr;
+  const StageData* stageData = nullptr;
+  const Dynamic* dynamic = nullptr;
+  bool haveDynamic = false;
+  std::vector<std::vector<int>> folds;  // held-out records of each fold
+  FitResult all;                        // the session's unknowns fitted on every record
+  std::vector<FitResult> fold;          // ... on each fold's training records
+  std::vector<StageGap> stages;         // static, impact, dynamic (held-out) and, with a spring test, fixity
+  std::vector<MapCell> map;             // the gap map with the baseline's noise floors
+  std::function<void(const std::string& what)> stepDone;  // progress and cancel (one call per fold)
+  int records() const { return static_cast<int>(dynamic->records.size()); }
+  const StageGap& stage(Stage st) const;
+};
+
+// A pair's first effect as its single fit left it: the pair's fits start from there.
+struct AnchorStart {
+  const Candidate* effect = nullptr;
+  double value = 0.0;
+  double supportKr = 0.0;
+};
+
+// The hypothesis "the session's model plus the effects `cs`" (one or two), evaluated.
+CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor = nullptr);
 
 }  // namespace spud::diag::detail

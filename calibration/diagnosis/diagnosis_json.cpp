@@ -12,6 +12,50 @@ ordered_json cellJson(const MapCell& c) {
           {"psd_log_ratio", c.psdLogRatio}, {"residual_coherence", c.coherence}};
 }
 
+// A single effect's parameters are keyed by the parameter's name ("kr"); a pair's by
+// effect and parameter ("leg_hull_joint.kr"), as both may have the same one.
+ordered_json candidateJson(const CandidateResult& c) {
+  ordered_json j;
+  const bool fitted = !c.fittedOn.empty();
+  std::vector<EffectFit> parts{c.first()};
+  parts.insert(parts.end(), c.also.begin(), c.also.end());
+  j["effect"] = c.also.empty() ? c.effect : c.name();
+  if (!c.channel.empty() && c.also.empty()) j["channel"] = c.channel;
+  ordered_json params = ordered_json::object(), errors = ordered_json::object(), effects = ordered_json::array();
+  for (const EffectFit& e : parts) {
+    const std::string key = c.also.empty() ? e.parameter : e.name() + "." + e.parameter;
+    params[key] = fitted ? ordered_json(e.value) : ordered_json(nullptr);
+    errors[key] = fitted ? ordered_json(e.stdError) : ordered_json(nullptr);
+    ordered_json one{{"effect", e.effect}, {"parameter", e.parameter}, {"unit", e.unit}};
+    if (!e.channel.empty()) one["channel"] = e.channel;
+    one["value"] = params[key];
+    one["std_error"] = errors[key];
+    effects.push_back(one);
+  }
+  j["parameters"] = params;
+  j["std_errors"] = errors;
+  j["unit"] = c.unit;
+  if (!c.also.empty()) j["effects"] = effects;
+  j["fitted_on"] = c.fittedOn;
+  j["checked_on"] = c.checkedOn;
+  j["train_gap"] = c.trainGap;
+  j["heldout_gap"] = c.heldoutGap;
+  j["heldout_gap_before"] = c.heldoutBefore;
+  j["heldout_shrink_pct"] = c.heldoutShrinkPct;
+  j["significant"] = c.significant;
+  j["validated"] = c.validated;
+  j["stage_z_before"] = c.stageZBefore;
+  j["stage_z_after"] = c.stageZAfter;
+  j["open_after"] = c.openAfter;
+  if (!c.also.empty()) j["beats_single"] = c.beatsSingle;
+  j["bic"] = c.bic;
+  j["bic_baseline"] = c.bicBaseline;
+  j["support_kr_after"] = c.supportKrAfter;
+  j["at_bound"] = c.atBound;
+  j["warnings"] = c.warnings;
+  return j;
+}
+
 }  // namespace
 
 ordered_json diagnosisJson(const DiagnosisReport& r) {
@@ -33,32 +77,9 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
   base["records_support_kr"] = r.recordKr;
   base["records_support_kr_std_error"] = r.recordKrSe;
   base["support_kr_scatter"] = {{"chi2", r.krScatterChi2}, {"dof", r.krScatterDof}};
-  ordered_json cands = ordered_json::array();
-  for (const CandidateResult& c : r.candidates) {
-    ordered_json j;
-    j["effect"] = c.effect;
-    if (!c.channel.empty()) j["channel"] = c.channel;
-    const bool fitted = !c.fittedOn.empty();
-    j["parameters"] = {{c.parameter, fitted ? ordered_json(c.value) : ordered_json(nullptr)}};
-    j["std_errors"] = {{c.parameter, fitted ? ordered_json(c.stdError) : ordered_json(nullptr)}};
-    j["unit"] = c.unit;
-    j["fitted_on"] = c.fittedOn;
-    j["checked_on"] = c.checkedOn;
-    j["train_gap"] = c.trainGap;
-    j["heldout_gap"] = c.heldoutGap;
-    j["heldout_gap_before"] = c.heldoutBefore;
-    j["heldout_shrink_pct"] = c.heldoutShrinkPct;
-    j["significant"] = c.significant;
-    j["validated"] = c.validated;
-    j["stage_z_before"] = c.stageZBefore;
-    j["stage_z_after"] = c.stageZAfter;
-    j["bic"] = c.bic;
-    j["bic_baseline"] = c.bicBaseline;
-    j["support_kr_after"] = c.supportKrAfter;
-    j["at_bound"] = c.atBound;
-    j["warnings"] = c.warnings;
-    cands.push_back(j);
-  }
+  ordered_json cands = ordered_json::array(), pairs = ordered_json::array();
+  for (const CandidateResult& c : r.candidates) cands.push_back(candidateJson(c));
+  for (const CandidateResult& c : r.pairs) pairs.push_back(candidateJson(c));
   ordered_json nt = ordered_json::array();
   for (const NotTested& n : r.notTested) nt.push_back({{"effect", n.effect}, {"reason", n.reason}});
   const auto& v = r.verdict;
@@ -70,7 +91,7 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
                        {"support_kr_after", v.supportKrAfter},
                        {"equally_likely", v.equallyLikely}};
   verdict["discriminating_measurement"] = v.discriminatingMeasurement ? ordered_json(*v.discriminatingMeasurement) : ordered_json(nullptr);
-  return {{"baseline", base}, {"candidates", cands}, {"not_tested", nt}, {"verdict", verdict}, {"notes", r.notes}, {"warnings", r.allWarnings()}};
+  return {{"baseline", base}, {"candidates", cands}, {"pairs", pairs}, {"not_tested", nt}, {"verdict", verdict}, {"notes", r.notes}, {"warnings", r.allWarnings()}};
 }
 
 }  // namespace spud::diag

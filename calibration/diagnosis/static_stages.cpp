@@ -148,9 +148,11 @@ RigSpec rigWith(const Session& s, const std::vector<Applied>& fx) {
 }
 
 double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
-                    std::optional<Measurement> leaveOut) {
+                    std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed) {
   auto cost = [&](double x) {
-    const RigSpec rig = rigWith(s, {{&c, effectFromX(x, c)}});
+    std::vector<Applied> fx = fixed;
+    fx.push_back({&c, effectFromX(x, c)});
+    const RigSpec rig = rigWith(s, fx);
     double chi2 = 0.0;
     try {
       for (Stage st : on) {
@@ -180,6 +182,27 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
     else lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo), c2 = cost(x2);
   }
   return effectFromX(0.5 * (lo + hi), c);
+}
+
+std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
+                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed) {
+  std::vector<double> v;
+  // Round one adds the effects one by one, each fitted with those before it; later rounds
+  // refit each with all the others held (coordinate descent: the two usually act on
+  // different measurements, so it settles in a few rounds).
+  for (int round = 0; round < 6; ++round) {
+    bool moved = false;
+    for (size_t i = 0; i < cs.size(); ++i) {
+      std::vector<Applied> others = fixed;
+      for (size_t j = 0; j < v.size(); ++j)
+        if (j != i) others.push_back({cs[j], v[j]});
+      const double x = fitRigEffect(s, *cs[i], on, d, leaveOut, others);
+      if (i >= v.size()) v.push_back(x), moved = true;
+      else moved |= std::abs(effectToX(x, *cs[i]) - effectToX(v[i], *cs[i])) > 1e-4, v[i] = x;
+    }
+    if (cs.size() < 2 || !moved) break;
+  }
+  return v;
 }
 
 std::vector<Measurement> informativeMeasurements(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d) {

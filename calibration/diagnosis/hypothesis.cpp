@@ -1,0 +1,304 @@
+// One hypothesis of the diagnosis: the session's model plus one candidate effect, or two
+// (a greedy pair), fitted where the effects are visible and checked on what no fit saw:
+// held-out shaker records (k-fold), static and impact measurements each predicted from a
+// fit to the others, and the stages the fitted effects change but were never fitted to.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "calibration/diagnosis/diagnosis_internal.h"
+
+namespace spud::diag::detail {
+
+std::vector<int> complement(int n, const std::vector<int>& held) {
+  std::vector<int> out;
+  for (int i = 0; i < n; ++i)
+    if (std::find(held.begin(), held.end(), i) == held.end()) out.push_back(i);
+  return out;
+}
+
+const StageGap& Baseline::stage(Stage st) const {
+  for (const StageGap& g : stages)
+    if (g.stage == toString(st)) return g;
+  throw std::logic_error(std::string("diagnosis baseline without the ") + toString(st) + " stage");
+}
+
+namespace {
+
+// A hypothesis's total after: every stage counts, at its held-out value where the
+// hypothesis changes it, at the baseline where it does not. The shrink is the mean over
+// the stages whose baseline gap is significant of 1 - z_after / z_before: each such stage
+// weighs the same, so that closing the impact stage's gap (its peaks are known to 1e-5,
+// its z runs to 1e8) cannot hide one the hypothesis leaves open. A stage at its floor
+// that the hypothesis's prediction takes above the significance level joins the mean with
+// z_after / zSig: held-out data it breaks count against it.
+void totals(const Baseline& b, CandidateResult& cr) {
+  const double zSig = b.options->significanceZ;
+  double before = 0.0, after = 0.0, ratios = 0.0;
+  int significant = 0;
+  for (const StageGap& g : b.stages) {
+    const auto it = cr.stageZAfter.find(g.stage);
+    const double za = std::max(0.0, it == cr.stageZAfter.end() ? g.z : it->second);
+    before += std::max(0.0, g.z);
+    after += za;
+    if (g.significant) ratios += za / g.z, ++significant;
+    else if (za > zSig && za > g.z + zSig) ratios += za / zSig, ++significant;
+  }
+  cr.heldoutBefore = before;
+  cr.heldoutGap = after;
+  cr.heldoutShrinkPct = significant ? 100.0 * (1.0 - ratios / significant) : before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0;
+}
+
+// The static and impact stages with data that any of the effects changes.
+std::vector<Stage> rigStagesOf(const std::vector<const Candidate*>& cs, const StageData& sd) {
+  std::vector<Stage> out;
+  for (Stage st : {Stage::Static, Stage::Impact})
+    if (hasData(st, sd) && std::any_of(cs.begin(), cs.end(), [st](const Candidate* c) { return c->affects(st); })) out.push_back(st);
+  return out;
+}
+
+// Every combination of one start value per effect, the first effect's varying slowest.
+std::vector<std::vector<double>> combinations(const std::vector<std::vector<double>>& perEffect) {
+  std::vector<std::vector<double>> out{{}};
+  for (const std::vector<double>& values : perEffect) {
+    std::vector<std::vector<double>> next;
+    for (const std::vector<double>& head : out)
+      for (double v : values) {
+        next.push_back(head);
+        next.back().push_back(v);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::vector<Applied> appliedOf(const std::vector<const Candidate*>& cs, const std::vector<double>& values) {
+  std::vector<Applied> out;
+  for (size_t i = 0; i < cs.size(); ++i) out.push_back({cs[i], values[i]});
+  return out;
+}
+
+}  // namespace
+
+CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor) {
+  const Session& s = *b.session;
+  const DiagnosisOptions& o = *b.options;
+  const StageData& sd = *b.stageData;
+  const Dynamic& dyn = *b.dynamic;
+  const int K = static_cast<int>(b.folds.size()), nrec = b.haveDynamic ? b.records() : 0;
+  const bool pair = cs.size() > 1;
+  CandidateResult cr;
+  cr.effect = cs[0]->effect, cr.channel = cs[0]->channel, cr.parameter = cs[0]->parameter, cr.unit = cs[0]->unit;
+  for (size_t i = 1; i < cs.size(); ++i) cr.also.push_back({cs[i]->effect, cs[i]->channel, cs[i]->parameter, cs[i]->unit});
+  // Fitted values are kept in cs's order; `store` also writes them into the result.
+  std::vector<double> value(cs.size(), 0.0);
+  auto store = [&](const Candidate* c, double v, double se) {
+    const size_t i = static_cast<size_t>(std::find(cs.begin(), cs.end(), c) - cs.begin());
+    value[i] = v;
+    if (i == 0) cr.value = v, cr.stdError = se;
+    else cr.also[i - 1].value = v, cr.also[i - 1].stdError = se;
+  };
+  // How a parameter is named in atBound: a pair has two, possibly of the same name.
+  auto label = [&](const Candidate& c) { return pair ? c.name() + "." + c.parameter : c.parameter; };
+  auto markIfAtBound = [&](const Candidate& c, double v) {
+    const double xe = effectToX(v, c);
+    if (xe < 0.005 || xe > 0.995) cr.atBound.push_back(label(c));
+  };
+  std::map<std::string, bool> openAt;  // stages the hypothesis was checked on: still significant after it
+
+  const std::vector<Stage> rigStages = rigStagesOf(cs, sd);
+  const bool channelEffect = std::any_of(cs.begin(), cs.end(), [](const Candidate* c) { return !c->channel.empty(); });
+  if (!b.haveDynamic && channelEffect) {
+    cr.validated = false;
+    cr.checkedOn.push_back("none: the session has no shaker records");
+    return cr;
+  }
+  // The effects the shaker records see are fitted to them; the others to the static and
+  // impact tests, with the first ones held at their fitted values.
+  std::vector<const Candidate*> dynFx, rigFx;
+  for (const Candidate* c : cs) (c->affects(Stage::Dynamic) && b.haveDynamic ? dynFx : rigFx).push_back(c);
+  std::vector<Applied> dynApplied;
+
+  if (!dynFx.empty()) {
+    const bool pin = std::any_of(dynFx.begin(), dynFx.end(), [](const Candidate* c) { return c->pinsSupportKr; });
+    const Layout l{pin, dynFx};
+    // Per effect, its starts: a pair's first effect from its own single fit; otherwise the
+    // library's start (no effect), the middle of its range and, for a rig change the static
+    // or impact tests see, its fit to them: a wrong model's cost has more than one minimum,
+    // and those tests often pin the effect where the shaker band trades it against
+    // support_kr. The start does not hold it there: the stages stay held out.
+    bool rigStart = false;
+    std::vector<std::vector<double>> perEffect;
+    for (const Candidate* c : dynFx) {
+      if (anchor && anchor->effect == c) {
+        perEffect.push_back({anchor->value});
+        continue;
+      }
+      perEffect.push_back({c->start, effectFromX(0.5, *c)});
+      const std::vector<Stage> own = rigStagesOf({c}, sd);
+      if (c->channel.empty() && !own.empty() && !informativeMeasurements(s, *c, own, sd).empty()) {
+        perEffect.back().push_back(fitRigEffect(s, *c, own, sd));
+        rigStart = true;
+      }
+    }
+    const std::vector<std::vector<double>> effectStarts = combinations(perEffect);
+    const bool anchorIsDynamic = anchor && std::find(dynFx.begin(), dynFx.end(), anchor->effect) != dynFx.end();
+    // That rig start comes with support_kr at the spring test's value: the hypothesis the
+    // static and impact tests point to, where the baseline's kr absorbed the effect. A
+    // pair also starts from its first effect's fixity.
+    auto startsFrom = [&](const ident::SubstructureParameters& p) {
+      std::vector<ident::SubstructureParameters> out{p};
+      if (rigStart && !pin && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
+        out.push_back(p);
+        out.back().supportKr = dyn.krStatic;
+      }
+      if (anchorIsDynamic && !pin) {
+        out.push_back(p);
+        out.back().supportKr = anchor->supportKr;
+      }
+      return out;
+    };
+    std::vector<int> allRecs(static_cast<size_t>(nrec));
+    for (int r = 0; r < nrec; ++r) allRecs[static_cast<size_t>(r)] = r;
+    GapSums held;
+    double train = 0.0;
+    for (int f = 0; f < K; ++f) {
+      const auto trainRecs = complement(nrec, b.folds[static_cast<size_t>(f)]);
+      const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, startsFrom(b.fold[static_cast<size_t>(f)].p), effectStarts);
+      if (const std::string n = convergenceNote(fr, cr.name() + ", fold " + std::to_string(f + 1)); !n.empty()) cr.warnings.push_back(n);
+      train += fr.chi2 / static_cast<double>(fr.residuals);
+      held.add(dynamicGap(dyn, b.folds[static_cast<size_t>(f)], appliedOf(dynFx, fr.effectValues), fr.p));
+      b.stepDone(cr.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
+    }
+    const FitResult all = fitDynamic(dyn, allRecs, l, {}, startsFrom(b.all.p), effectStarts);
+    if (const std::string n = convergenceNote(all, cr.name() + ", every record"); !n.empty()) cr.warnings.push_back(n);
+    for (size_t e = 0; e < dynFx.size(); ++e) store(dynFx[e], all.effectValues[e], e < all.effectSe.size() ? all.effectSe[e] : 0.0);
+    dynApplied = appliedOf(dynFx, all.effectValues);
+    cr.supportKrAfter = all.p.supportKr;
+    auto near = [](double v, double lo, double hi) { return std::abs(v - lo) <= 0.005 * (hi - lo) || std::abs(v - hi) <= 0.005 * (hi - lo); };
+    // support_kr on a bound ranks the hypothesis down when the records determine it there
+    // (pushed outside the plausible range); one they leave undetermined (a standard error
+    // beyond a quarter of the range: a soft pivot hides the rotational spring) is a warning.
+    if (!pin && near(all.p.supportKr, dyn.kr.min, dyn.kr.max)) {
+      if (all.krSe > 0.0 && all.krSe < 0.25 * (dyn.kr.max - dyn.kr.min))
+        cr.atBound.push_back("support_kr");
+      else
+        cr.warnings.push_back(cr.name() + ": support_kr ends on its search bound (" + fmt(all.p.supportKr) + " N m/rad) with a standard error of " +
+                              fmt(all.krSe) + " N m/rad: with this effect the shaker records do not determine it");
+    }
+    for (size_t e = 0; e < dynFx.size(); ++e) markIfAtBound(*dynFx[e], all.effectValues[e]);
+    cr.trainGap = train / K;
+    const double n = static_cast<double>(all.residuals);
+    cr.bic = n * std::log(all.chi2 / n) + l.size() * std::log(n);
+    cr.bicBaseline = n * std::log(b.all.chi2 / n) + Layout{}.size() * std::log(n);
+    cr.fittedOn.push_back("dynamic");
+    cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records)");
+    cr.stageZBefore["dynamic"] = b.stage(Stage::Dynamic).z;
+    cr.stageZAfter["dynamic"] = held.medianZ();
+    openAt["dynamic"] = held.medianZ() > o.significanceZ && held.gap() - held.noiseFloor() >= o.minDynamicExcess;
+    if (sd.springKr) {
+      cr.stageZBefore["fixity"] = fixityStage(b.all.p.supportKr, b.all.krSe, sd, o.significanceZ).z;
+      // A hypothesis that holds support_kr at the spring test's value agrees with it by
+      // construction: its check is whether the shaker records then fit (the dynamic stage).
+      if (!pin) {
+        const StageGap fx = fixityStage(all.p.supportKr, all.krSe, sd, o.significanceZ);
+        cr.stageZAfter["fixity"] = fx.z;
+        openAt["fixity"] = fx.significant;
+      } else {
+        cr.stageZAfter["fixity"] = cr.stageZBefore["fixity"];
+      }
+    }
+    cr.mapAfter = gapMap(dyn, dynApplied, all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &b.map);
+  } else {
+    cr.supportKrAfter = b.all.p.supportKr;
+  }
+
+  // The stages the rig-only effects are fitted to (they change nothing in the shaker band).
+  const std::vector<Stage> rigFitStages = rigFx.empty() ? std::vector<Stage>{} : rigStagesOf(rigFx, sd);
+  if (!rigFx.empty()) {
+    if (rigFitStages.empty()) {
+      cr.validated = false;
+      cr.checkedOn.push_back("none: no data of the stages it changes");
+      return cr;
+    }
+    const std::vector<double> v = fitRigEffects(s, rigFx, rigFitStages, sd, std::nullopt, dynApplied);
+    for (size_t i = 0; i < rigFx.size(); ++i) store(rigFx[i], v[i], 0.0), markIfAtBound(*rigFx[i], v[i]);
+    for (Stage st : rigFitStages) cr.fittedOn.push_back(toString(st));
+    // Leave one measurement out: each measurement the effects change is predicted by a fit
+    // to the others (a static sway from the impact frequencies, one mode from the other
+    // modes and the sway), so that an effect is checked within a stage too.
+    std::vector<Measurement> informative;
+    for (const Candidate* c : rigFx)
+      for (const Measurement& m : informativeMeasurements(s, *c, rigFitStages, sd))
+        if (std::none_of(informative.begin(), informative.end(), [&](const Measurement& k) { return k.stage == m.stage && k.index == m.index; }))
+          informative.push_back(m);
+    if (informative.size() >= 2) {
+      const RigSpec withDynamic = rigWith(s, dynApplied);
+      std::map<Stage, StageResiduals> held;
+      for (Stage st : rigFitStages) held[st] = residualsOf(st, withDynamic, sd);
+      for (const Measurement& m : informative) {
+        std::vector<Applied> fx = dynApplied;
+        for (const Applied& a : appliedOf(rigFx, fitRigEffects(s, rigFx, rigFitStages, sd, m, dynApplied))) fx.push_back(a);
+        const StageResiduals pred = residualsOf(m.stage, rigWith(s, fx), sd);
+        StageResiduals& h = held[m.stage];
+        h.r[m.index] = pred.r[m.index], h.practical[m.index] = pred.practical[m.index], h.details[m.index] = pred.details[m.index];
+      }
+      for (Stage st : rigFitStages) {
+        const StageGap g = stageFrom(st, held[st], o.significanceZ);
+        cr.stageZBefore[toString(st)] = b.stage(st).z;
+        cr.stageZAfter[toString(st)] = g.z;
+        openAt[toString(st)] = g.significant;
+        cr.checkedOn.push_back(std::string(toString(st)) + " (each measurement predicted from a fit to the others)");
+      }
+    } else {
+      cr.validated = !dynFx.empty();
+      cr.checkedOn.push_back(informative.empty() ? std::string("none: no measurement changes with it")
+                                                 : "none: only one measurement changes with it (" +
+                                                       measurementName(informative[0], s.rig, sd) + ")");
+    }
+    if (dynFx.empty()) {
+      double chi2 = 0.0, chi2b = 0.0;
+      int n = 0;
+      for (Stage st : rigFitStages) {
+        const StageGap g = stageOf(st, rigWith(s, appliedOf(cs, value)), sd, o.significanceZ);
+        chi2 += g.gap * g.measurements, n += g.measurements;
+        chi2b += b.stage(st).gap * g.measurements;
+      }
+      cr.trainGap = n ? chi2 / n : 0.0;
+      cr.bic = chi2 + static_cast<double>(rigFx.size()) * std::log(std::max(n, 1));
+      cr.bicBaseline = chi2b;
+    }
+  }
+  // Stages the fits never saw, predicted with the fitted values.
+  for (Stage st : rigStages) {
+    if (std::find(rigFitStages.begin(), rigFitStages.end(), st) != rigFitStages.end()) continue;
+    const StageGap g = stageOf(st, rigWith(s, appliedOf(cs, value)), sd, o.significanceZ);
+    cr.stageZBefore[toString(st)] = b.stage(st).z;
+    cr.stageZAfter[toString(st)] = g.z;
+    openAt[toString(st)] = g.significant;
+    cr.checkedOn.push_back(std::string(toString(st)) + " (never fitted)");
+  }
+  totals(b, cr);
+  for (const StageGap& g : b.stages) {
+    const auto it = openAt.find(g.stage);
+    if (it == openAt.end() ? g.significant : it->second) cr.openAfter.push_back(g.stage);
+  }
+  if (cr.heldoutBefore > o.significanceZ && !cr.stageZAfter.empty()) {
+    // An effect whose parameter ends on a search bound is never claimed: at one end the
+    // effect has vanished (a rigid pivot: what shrinks is then only support_kr's standard
+    // error, widened by the extra unknown), at the other it pushes past what is plausible.
+    const bool parameterAtBound = std::any_of(cs.begin(), cs.end(), [&](const Candidate* c) {
+      return std::find(cr.atBound.begin(), cr.atBound.end(), label(*c)) != cr.atBound.end();
+    });
+    cr.significant = cr.validated && !parameterAtBound && cr.heldoutBefore - cr.heldoutGap > o.significanceZ &&
+                     cr.heldoutShrinkPct >= o.minShrinkPct;
+  } else {
+    cr.heldoutShrinkPct = 0.0;
+    cr.validated = false;
+    cr.checkedOn.push_back("(no significant gap, or no held-out data it can change)");
+  }
+  return cr;
+}
+
+}  // namespace spud::diag::detail
