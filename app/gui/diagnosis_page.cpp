@@ -251,8 +251,9 @@ void DiagnosisPage::showResult(const Result& r) {
   for (const std::string& n : r.report.notes) notes << QString::fromStdString(n);
   for (const std::string& w : r.report.allWarnings()) notes << tr("Warning: ") + QString::fromStdString(w);
   notes_->setText(notes.join(QLatin1Char('\n')));
-  status_->setText(tr("Diagnosed: %1 candidate effect(s), %2 not testable, %3 folds. The verdict:")
+  status_->setText(tr("Diagnosed: %1 candidate effect(s) and %2 pair(s), %3 not testable, %4 folds. The verdict:")
                        .arg(r.report.candidates.size())
+                       .arg(r.report.pairs.size())
                        .arg(r.report.notTested.size())
                        .arg(folds_->value()));
 }
@@ -274,8 +275,9 @@ void DiagnosisPage::clearResults() {
 // session's model and with the candidate added: where the effect closes the gap and where
 // it does not. z <= 0.1 (at the floor) is drawn at 0.1 on the log axis.
 void DiagnosisPage::showCandidate(int row) {
-  if (!report_ || row < 0 || row >= static_cast<int>(report_->candidates.size())) return;
-  const diag::CandidateResult& c = report_->candidates[static_cast<size_t>(row)];
+  const diag::CandidateResult* hypothesis = report_ ? hypothesisAtRow(*report_, row) : nullptr;
+  if (!hypothesis) return;
+  const diag::CandidateResult& c = *hypothesis;
   auto chart = std::make_shared<plot::BarChart>();
   chart->title = tr("Held-out gap per stage: before and after %1").arg(QString::fromStdString(c.name()));
   chart->xLabel = tr("stage");

@@ -98,26 +98,51 @@ void fillStageTable(QTableWidget* t, const diag::DiagnosisReport& r) {
   t->resizeColumnsToContents();
 }
 
+const diag::CandidateResult* hypothesisAtRow(const diag::DiagnosisReport& r, int row) {
+  const int singles = static_cast<int>(r.candidates.size()), pairs = static_cast<int>(r.pairs.size());
+  if (row >= 0 && row < singles) return &r.candidates[static_cast<std::size_t>(row)];
+  if (row >= singles && row < singles + pairs) return &r.pairs[static_cast<std::size_t>(row - singles)];
+  return nullptr;
+}
+
 void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
-  const int tested = static_cast<int>(r.candidates.size());
+  const int singles = static_cast<int>(r.candidates.size());
+  const int tested = singles + static_cast<int>(r.pairs.size());
   t->setRowCount(tested + static_cast<int>(r.notTested.size()));
   for (int i = 0; i < tested; ++i) {
-    const diag::CandidateResult& c = r.candidates[static_cast<std::size_t>(i)];
+    const diag::CandidateResult& c = *hypothesisAtRow(r, i);
     const bool fitted = !c.fittedOn.empty();
-    t->setItem(i, 0, numberItem(i + 1));
+    // Pairs follow the single candidates, ranked among themselves: "pair 1", ...
+    t->setItem(i, 0, i < singles ? numberItem(i + 1) : textItem(QObject::tr("pair %1").arg(i - singles + 1)));
     t->setItem(i, kCandidateEffectColumn, textItem(QString::fromStdString(c.name())));
-    t->setItem(i, 2, textItem(QString::fromStdString(c.parameter)));
-    auto* value = fitted ? numberItem(c.value, 5) : textItem(QObject::tr("not fitted"));
+    std::vector<diag::EffectFit> parts{c.first()};
+    parts.insert(parts.end(), c.also.begin(), c.also.end());
+    QStringList names, values, errors, units;
+    for (const diag::EffectFit& e : parts) {
+      names << QString::fromStdString(e.parameter);
+      values << QString::number(e.value, 'g', 5);
+      errors << (e.stdError > 0 ? QString::number(e.stdError, 'g', 3) : QStringLiteral("–"));
+      units << QString::fromStdString(e.unit);
+    }
+    const QString sep = QStringLiteral("; ");
+    t->setItem(i, 2, textItem(names.join(sep)));
+    auto* value = !fitted ? textItem(QObject::tr("not fitted")) : parts.size() == 1 ? numberItem(c.value, 5) : textItem(values.join(sep));
     if (!c.atBound.empty()) {
       value->setForeground(statusColour(StatusTone::Warning));
       value->setToolTip(QObject::tr("At a search bound: %1").arg(joined(c.atBound, QStringLiteral(", "))));
     }
     t->setItem(i, 3, value);
-    t->setItem(i, 4, fitted && c.stdError > 0 ? numberItem(c.stdError, 3) : textItem(QStringLiteral("–")));
-    t->setItem(i, 5, textItem(QString::fromStdString(c.unit)));
+    t->setItem(i, 4, parts.size() > 1 ? textItem(errors.join(sep))
+                     : fitted && c.stdError > 0 ? numberItem(c.stdError, 3) : textItem(QStringLiteral("–")));
+    t->setItem(i, 5, textItem(units.join(sep)));
     t->setItem(i, 6, numberItem(c.heldoutShrinkPct, 4));
     auto* sig = textItem(c.significant ? QObject::tr("yes") : c.validated ? QObject::tr("no") : QObject::tr("not checked"));
     if (c.significant) sig->setForeground(statusColour(StatusTone::Good));
+    if (!c.also.empty()) {
+      sig->setToolTip(c.beatsSingle ? QObject::tr("Explains significantly more than %1 alone").arg(QString::fromStdString(c.first().name()))
+                                    : QObject::tr("Does not explain significantly more than %1 alone").arg(QString::fromStdString(c.first().name())));
+      if (!c.beatsSingle) sig->setForeground(statusColour(StatusTone::Muted));
+    }
     t->setItem(i, 7, sig);
     t->setItem(i, 8, fitted ? numberItem(c.bic - c.bicBaseline, 5) : textItem(QStringLiteral("–")));
     t->setItem(i, 9, fitted ? numberItem(c.bic, 5) : textItem(QStringLiteral("–")));

@@ -14,7 +14,10 @@ void setupStageTable(QTableWidget* t);
 void setupCandidateTable(QTableWidget* t);
 
 void fillStageTable(QTableWidget* t, const diag::DiagnosisReport& r);
+// One row per single candidate (ranked), then per pair (ranked), then per effect not tested.
 void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r);
+// The hypothesis shown in a row of that table (null for the rows of effects not tested).
+const diag::CandidateResult* hypothesisAtRow(const diag::DiagnosisReport& r, int row);
 
 // Column of the candidate table holding the effect's name (tests look rows up by it).
 constexpr int kCandidateEffectColumn = 1;

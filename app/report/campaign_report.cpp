@@ -179,10 +179,20 @@ void diagnosisSection(std::ostringstream& o, const ordered_json& c) {
   if ((*r)["baseline"].contains("location")) o << "<p>Located: " << text((*r)["baseline"]["location"], "region") << "</p>\n";
   {
     Table t(o, {"candidate effect", "parameter", "held-out shrink (%)", "significant", "support k<sub>r</sub> after"});
-    for (const auto& cand : (*r)["candidates"]) {
+    // The single candidates, then the pairs tried when none closed the gap (their
+    // parameters keyed "effect.parameter", each with its unit in "effects").
+    std::vector<const ordered_json*> rows;
+    for (const char* list : {"candidates", "pairs"})
+      if (r->contains(list))
+        for (const auto& cand : (*r)[list]) rows.push_back(&cand);
+    for (const ordered_json* row : rows) {
+      const ordered_json& cand = *row;
       std::string param;
-      for (const auto& [k, v] : cand["parameters"].items())
-        param = escapeHtml(k) + " = " + (v.is_number() ? fmt(v.get<double>()) : std::string("&ndash;")) + " " + text(cand, "unit");
+      size_t k = 0;
+      for (const auto& [key, v] : cand["parameters"].items()) {
+        const std::string unit = cand.contains("effects") ? text(cand["effects"][k], "unit") : text(cand, "unit");
+        param += (k++ ? "; " : "") + escapeHtml(key) + " = " + (v.is_number() ? fmt(v.get<double>()) : std::string("&ndash;")) + " " + unit;
+      }
       std::string name = text(cand, "effect");
       if (cand.contains("channel")) name += " (" + text(cand, "channel") + ")";
       t.row({name, param, num(cand, "heldout_shrink_pct", "%.1f"), cand.value("significant", false) ? "<b>yes</b>" : "no",

@@ -59,6 +59,14 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& /*err*/) {
         << (c.significant ? " (significant)" : "") << (c.atBound.empty() ? "" : " (at a search bound)") << "\n";
   }
   for (const auto& n : r.notTested) out << "  " << n.effect << ": not tested: " << n.reason << "\n";
+  if (!r.pairs.empty()) out << "Pairs (the best candidate left a stage's gap open; best first):\n";
+  for (const auto& p : r.pairs) {
+    out << "  " << p.name() << ": ";
+    for (const diag::EffectFit& e : std::vector<diag::EffectFit>{p.first(), p.also.front()})
+      out << e.name() << " " << e.parameter << " = " << e.value << " " << e.unit << ", ";
+    out << "held-out shrink " << p.heldoutShrinkPct << "%" << (p.beatsSingle ? " (explains more than " + p.first().name() + " alone)" : "")
+        << (p.atBound.empty() ? "" : " (at a search bound)") << "\n";
+  }
   out << "Verdict: " << r.verdict.sentence << "\n";
   return 0;
 }

@@ -159,6 +159,56 @@ TEST(DiagnoseCli, ModalDampingIsRevealedByTheImpactStagesDampingRatios) {
   fs::remove_all(dir);
 }
 
+const json& pairResult(const json& d, const std::string& name) {
+  for (const json& c : d["pairs"])
+    if (c["effect"] == name) return c;
+  throw std::runtime_error("no pair " + name + " in " + d["pairs"].dump());
+}
+
+// Two effects at once: the demo's leg-hull joint (static and impact stages) and a 0.26 ms
+// skew of CH5 (the shaker records). Each alone explains its stages and leaves the other's
+// open, so the verdict must name the pair, fitted jointly, with both parameters and the
+// fixity recovered; a pair with any other channel's skew must not beat the joint alone.
+TEST(DiagnoseCli, HullJointAndAChannelSkewTogetherAreFoundAsAPair) {
+  const fs::path dir = test::processTempDir("diagnose-pair");
+  const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 1e4}, "channel_skew": {"channel": "CH5", "delay": 2.6e-4}})", 1, 1).string() +
+                          " --folds 2 --effects leg_hull_joint,channel_skew,sensor_mass");
+  const json& v = d["verdict"];
+  ASSERT_EQ(v["effect"], "leg_hull_joint+channel_skew(CH5)") << v["sentence"];
+  const json& single = candidate(d, "leg_hull_joint");
+  EXPECT_TRUE(single["significant"].get<bool>());
+  EXPECT_EQ(single["open_after"], json::array({"dynamic"}));
+  const json& p = pairResult(d, "leg_hull_joint+channel_skew(CH5)");
+  EXPECT_TRUE(p["beats_single"].get<bool>());
+  EXPECT_TRUE(p["open_after"].empty()) << p["open_after"].dump();
+  EXPECT_NEAR(p["parameters"]["leg_hull_joint.kr"].get<double>(), 1e4, 0.25e4);
+  EXPECT_NEAR(p["parameters"]["channel_skew(CH5).delay"].get<double>(), 2.6e-4, 0.25 * 2.6e-4);
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  EXPECT_GT(v["heldout_shrink_pct"].get<double>(), single["heldout_shrink_pct"].get<double>());
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  for (const json& q : d["pairs"])
+    if (q["effect"] != p["effect"]) EXPECT_FALSE(q["beats_single"].get<bool>()) << q["effect"];
+  fs::remove_all(dir);
+}
+
+// Two effects only the static and impact tests see: the joint and a hull 5% heavier. The
+// joint alone leaves the sway mode 1.3% off; the pair is fitted by alternating 1-D fits
+// and checked by predicting each measurement from a fit to the others.
+TEST(DiagnoseCli, HullJointAndAHeavierHullAreFoundAsAPairFromTheStaticAndImpactStages) {
+  const fs::path dir = test::processTempDir("diagnose-rigpair");
+  const json d = diagnose(vlabSession(dir, R"({"leg_hull_joint": {"kr": 1e4}, "hull_mass": {"factor": 1.05}})", 1, 1).string() +
+                          " --folds 2 --effects leg_hull_joint,hull_mass");
+  const json& v = d["verdict"];
+  ASSERT_EQ(v["effect"], "leg_hull_joint+hull_mass") << v["sentence"];
+  const json& p = pairResult(d, "leg_hull_joint+hull_mass");
+  EXPECT_NEAR(p["parameters"]["leg_hull_joint.kr"].get<double>(), 1e4, 0.25e4);
+  EXPECT_NEAR(p["parameters"]["hull_mass.factor"].get<double>(), 1.05, 0.25 * 0.05);  // of the 5% change
+  EXPECT_FALSE(p["stage_z_after"].contains("dynamic"));
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  fs::remove_all(dir);
+}
+
 // The null case: no effect in the truth. Every stage, the hammer test's damping ratios
 // included, must be at its noise floor.
 TEST(DiagnoseCli, CleanSessionGivesNone) {

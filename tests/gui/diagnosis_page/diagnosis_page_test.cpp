@@ -89,7 +89,7 @@ class DiagnosisPageTest : public QObject {
     }
     // Candidates, best first, then the effects that were not tested.
     QTableWidget* cands = page.candidateTable();
-    QCOMPARE(cands->rowCount(), static_cast<int>(j["candidates"].size() + j["not_tested"].size()));
+    QCOMPARE(cands->rowCount(), static_cast<int>(j["candidates"].size() + j["pairs"].size() + j["not_tested"].size()));
     for (int r = 0; r < static_cast<int>(j["candidates"].size()); ++r) {
       const auto& c = j["candidates"][r];
       QCOMPARE(cands->item(r, gui::kCandidateEffectColumn)->text(), QString::fromStdString(c["effect"].get<std::string>()));
@@ -125,6 +125,34 @@ class DiagnosisPageTest : public QObject {
     QVERIFY(test::nonWhitePixels(plot::renderImage(*ba, {700, 420})) > 5000);
     cands->setCurrentCell(1, 0);
     QVERIFY(page.beforeAfterPlot()->figure().get() != ba);
+  }
+
+  // Pairs (tried when no single candidate closes the gap) follow the single candidates in
+  // the table, each with both parameters; a row selects the hypothesis it shows.
+  void pairsFollowTheSingleCandidates() {
+    diag::DiagnosisReport r;
+    diag::CandidateResult single;
+    single.effect = "leg_hull_joint", single.parameter = "kr", single.unit = "N m/rad", single.value = 1e4;
+    single.fittedOn = {"static", "impact"};
+    single.heldoutShrinkPct = 66.7, single.significant = true;
+    diag::CandidateResult pair = single;
+    pair.also.push_back({"channel_skew", "CH5", "delay", "s", 2.5e-4, 1e-5});
+    pair.heldoutShrinkPct = 100.0, pair.beatsSingle = true;
+    r.candidates = {single};
+    r.pairs = {pair};
+    r.notTested = {{"support_friction", "non-linear"}};
+    QTableWidget t(0, 0);
+    gui::setupCandidateTable(&t);
+    gui::fillCandidateTable(&t, r);
+    QCOMPARE(t.rowCount(), 3);
+    QCOMPARE(t.item(1, 0)->text(), QString("pair 1"));
+    QCOMPARE(t.item(1, gui::kCandidateEffectColumn)->text(), QString("leg_hull_joint+channel_skew(CH5)"));
+    QCOMPARE(t.item(1, 2)->text(), QString("kr; delay"));
+    QCOMPARE(t.item(1, 3)->text(), QString("10000; 0.00025"));
+    QCOMPARE(t.item(1, 5)->text(), QString("N m/rad; s"));
+    QCOMPARE(t.item(2, gui::kCandidateEffectColumn)->text(), QString("support_friction"));
+    QCOMPARE(gui::hypothesisAtRow(r, 1), &r.pairs.front());
+    QCOMPARE(gui::hypothesisAtRow(r, 2), nullptr);
   }
 
   void cancelStopsTheDiagnosisWithinTwoSeconds() {
