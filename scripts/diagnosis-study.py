@@ -6,9 +6,11 @@ diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink t
     scripts/diagnosis-study.py --cli build/app/cli/spudlab-cli --out /tmp/study \
         [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2]
     scripts/diagnosis-study.py --tables /tmp/study/study.json   # the tables again
+    scripts/diagnosis-study.py ... --effects none --pairs leg_hull_joint+channel_skew,...
 
 Magnitude 1 is the virtual lab's default of each effect; 0 and 2 are milder and
-stronger. Null cases (no effect) run once per seed.
+stronger. Null cases (no effect) run once per seed. `--pairs` adds cases with two
+effects at once (each at the given magnitudes), which the diagnosis must name together.
 """
 import argparse
 import json
@@ -53,6 +55,48 @@ def truth_value(effect, block):
     return block.get(p)
 
 
+# Where each effect is (issue 8: "the located region contains the true location"), as a
+# test of the diagnosis's location: the shaker stage's channels for a channel's own
+# effect; the instrumented substructure (the shaker stage, or a static/impact stage with
+# the shaker records disagreeing too) for changes below the interface; outside it for
+# the hull and its joints; the impact stage for a damping law.
+LOCATION = {
+    "channel_skew": ("channel", "CH5"),
+    "sensor_position": ("channel", "CH5"),
+    "sensor_dynamics": ("channel", "CH4"),  # the gyro
+    "sensor_mass": ("substructure", None),
+    "leg_support_joint": ("substructure", None),
+    "support_translation": ("substructure", None),
+    "leg_hull_joint": ("outside", None),
+    "hull_mass": ("outside", None),
+    "modal_damping": ("stage", "impact"),
+}
+
+
+def located(effect, loc):
+    """True/False: the gap location contains the effect's; None: not scored."""
+    if effect not in LOCATION or not loc.get("stage"):
+        return None
+    kind, what = LOCATION[effect]
+    region = loc.get("region", "")
+    if kind == "channel":
+        return loc["stage"] == "dynamic" and what in loc.get("channels", [])
+    if kind == "substructure":
+        return loc["stage"] == "dynamic" or "substructure response disagrees too" in region
+    if kind == "outside":
+        return loc["stage"] in ("static", "impact") and "outside the instrumented substructure" in region
+    return loc["stage"] == what
+
+
+def base_effect(name):
+    return name.split("(")[0]
+
+
+def normalised(verdict):
+    """'leg_hull_joint+channel_skew(CH5)' -> 'channel_skew+leg_hull_joint'."""
+    return "+".join(sorted(base_effect(p) for p in verdict.split("+")))
+
+
 def run(cmd):
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -71,7 +115,8 @@ def main():
     ap.add_argument("--points", type=int, default=4000)
     ap.add_argument("--noise", type=float, default=5.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--effects", default=",".join(EFFECTS))
+    ap.add_argument("--effects", default=",".join(EFFECTS), help="single-effect cases ('none': only the null cases)")
+    ap.add_argument("--pairs", default="", help="two-effect cases: a+b,c+d")
     a = ap.parse_args()
     if a.tables:
         with open(a.tables) as f:
@@ -81,18 +126,22 @@ def main():
         ap.error("--cli and --out are needed to run the study")
     os.makedirs(a.out, exist_ok=True)
     cases = []
+    singles = [e for e in a.effects.split(",") if e and e != "none"]
+    pairs = [p.split("+") for p in a.pairs.split(",") if p]
     for seed in [int(s) for s in a.seeds.split(",")]:
         cases.append(("none", None, None, seed))
-        for e in a.effects.split(","):
-            for m in [int(x) for x in a.magnitudes.split(",")]:
-                cases.append((e, m, EFFECTS[e][1][m], seed))
+        for m in [int(x) for x in a.magnitudes.split(",")]:
+            for e in singles:
+                cases.append((e, m, {e: EFFECTS[e][1][m]}, seed))
+            for pa, pb in pairs:
+                cases.append((pa + "+" + pb, m, {pa: EFFECTS[pa][1][m], pb: EFFECTS[pb][1][m]}, seed))
     rows = []
-    for effect, mag, block, seed in cases:
-        name = f"{effect}-m{mag}-s{seed}" if block else f"none-s{seed}"
+    for effect, mag, blocks, seed in cases:
+        name = f"{effect}-m{mag}-s{seed}" if blocks else f"none-s{seed}"
         case = {"name": name, "seed": seed, "noise_percent": a.noise, "scope": {"points": a.points},
                 "shaker": {"records": a.records, "seed": seed}, "impact": {"records": 1}}
-        if block:
-            case["effects"] = {effect: block}
+        if blocks:
+            case["effects"] = blocks
         cpath = os.path.join(a.out, name + ".case.json")
         with open(cpath, "w") as f:
             json.dump(case, f)
@@ -101,14 +150,22 @@ def main():
         t0 = time.time()
         d = json.loads(run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"]))
         v = d["verdict"]
-        top = d["candidates"][0] if d["candidates"] else {}
+        true = normalised(effect) if blocks else "none"
+        # The fitted parameters of the hypothesis the verdict names, per effect.
+        named = d["candidates"][0] if d["candidates"] else {}
+        if "+" in v["effect"] and d.get("pairs"):
+            named = d["pairs"][0]
         value = None
-        if top and top["effect"] == effect:
-            value = list(top["parameters"].values())[0]
-        row = {"case": name, "true": effect, "verdict": v["effect"], "revealing_stage": v["revealing_stage"],
-               "top": top.get("effect"), "value": value, "truth": truth_value(effect, block) if block else None,
+        if named and normalised(v["effect"]) == true:
+            value = {base_effect(k.split(".")[0]) if "." in k else base_effect(named["effect"]): x
+                     for k, x in named["parameters"].items()}
+        row = {"case": name, "true": true, "verdict": v["effect"], "revealing_stage": v["revealing_stage"],
+               "top": named.get("effect"), "value": value,
+               "truth": {e: truth_value(e, b) for e, b in blocks.items()} if blocks else None,
                "shrink_pct": v["heldout_shrink_pct"], "kr_before": v["support_kr_before"], "kr_after": v["support_kr_after"],
                "equally_likely": v["equally_likely"], "location": d["baseline"]["location"]["region"],
+               "located": located(effect, d["baseline"]["location"]) if blocks and "+" not in effect else None,
+               "pairs_tried": len(d.get("pairs", [])),
                "stages_z": {k: s["z"] for k, s in d["baseline"]["stages"].items()}, "seconds": time.time() - t0}
         rows.append(row)
         print(json.dumps(row), flush=True)
@@ -122,16 +179,34 @@ def magnitude_of(case):
     return part if part.startswith("m") else "-"
 
 
+def values_of(r):
+    """The row's fitted and true parameters as {effect: value} (older rows held one number)."""
+    value, truth = r["value"], r["truth"]
+    if value is not None and not isinstance(value, dict):
+        value = {r["true"]: value}
+    if truth is not None and not isinstance(truth, dict):
+        truth = {r["true"]: truth}
+    return value, truth
+
+
+def within(effect, fitted, truth, tolerance=0.25):
+    # hull_mass is a factor on the hull's mass: what is recovered is its change from 1.
+    if EFFECTS[effect][0] == "factor":
+        return abs((fitted - 1.0) / (truth - 1.0) - 1.0) <= tolerance
+    return abs(fitted / truth - 1.0) <= tolerance
+
+
 def print_tables(rows):
     # Confusion matrix: true effect (rows) against the verdict's effect without its channel,
     # counted over magnitudes and seeds.
-    verdicts = sorted({r["verdict"].split("(")[0] for r in rows} - {"none", "unexplained"}) + ["none", "unexplained"]
+    verdicts = sorted({normalised(r["verdict"]) for r in rows} - {"none", "unexplained"}) + ["none", "unexplained"]
     truths = [e for e in ["none"] + list(EFFECTS) if any(r["true"] == e for r in rows)]
+    truths += sorted({r["true"] for r in rows if "+" in r["true"]})
     print("\nConfusion matrix (rows: true effect; columns: verdict; cases over magnitudes and seeds)\n")
     print("| true \\ verdict | " + " | ".join(verdicts) + " |")
     print("|---|" + "---|" * len(verdicts))
     for t in truths:
-        counts = [sum(1 for r in rows if r["true"] == t and r["verdict"].split("(")[0] == v) for v in verdicts]
+        counts = [sum(1 for r in rows if r["true"] == t and normalised(r["verdict"]) == v) for v in verdicts]
         print(f"| {t} | " + " | ".join(str(c) if c else "." for c in counts) + " |")
     # Shrink table: per effect and magnitude, the verdict's held-out shrink and the fixity
     # after, each seed.
@@ -150,17 +225,19 @@ def print_tables(rows):
     print("\n| case | verdict | stage | parameter (fitted / truth) | held-out shrink % | kr before -> after (truth 550) | s |")
     print("|---|---|---|---|---|---|---|")
     for r in rows:
-        par = f"{r['value']:.4g} / {r['truth']:.4g}" if r["value"] is not None and r["truth"] is not None else "-"
+        value, truth = values_of(r)
+        par = "; ".join(f"{value[e]:.4g} / {truth[e]:.4g}" for e in truth if e in value) if value and truth else "-"
         print(f"| {r['case']} | {r['verdict']} | {r['revealing_stage']} | {par} | {r['shrink_pct']:.1f} | "
               f"{r['kr_before']:.1f} -> {r['kr_after']:.1f} | {r['seconds']:.0f} |")
-    hits = sum(1 for r in rows if r["verdict"].split("(")[0] == r["true"])
+    hits = sum(1 for r in rows if normalised(r["verdict"]) == r["true"])
     print(f"\nverdict = true effect in {hits} of {len(rows)} cases")
     # Issue 8's acceptance, per case: the verdict names the true effect (or, for an effect
     # the shaker records cannot see, at least the stage that reveals it), its parameter
-    # within 25%, the held-out shrink >= 50%, the fixity after within 3% of the truth;
-    # null cases give none.
-    print("\n| case | verdict right | parameter within 25% | shrink >= 50% | fixity within 3% |")
-    print("|---|---|---|---|---|")
+    # within 25%, the held-out shrink >= 50%, the fixity after within 3% of the truth, the
+    # located region containing the effect's location; null cases give none. A pair's
+    # verdict must name both effects and recover both parameters.
+    print("\n| case | verdict right | parameter within 25% | shrink >= 50% | fixity within 3% | located |")
+    print("|---|---|---|---|---|---|")
     right = full = floor = 0
     for r in rows:
         # An effect no stage sees above the significance level (z <= 3 everywhere): `none`
@@ -168,20 +245,23 @@ def print_tables(rows):
         unseen = r["true"] != "none" and all(z <= SIGNIFICANCE_Z for z in r["stages_z"].values())
         if unseen and r["verdict"] == "none":
             floor += 1
-            print(f"| {r['case']} | floor (none: no stage z > {SIGNIFICANCE_Z:g}) | - | - | - |")
+            print(f"| {r['case']} | floor (none: no stage z > {SIGNIFICANCE_Z:g}) | - | - | - | - |")
             continue
+        value, truth = values_of(r)
         if r["true"] == "none":
             ok = r["verdict"] == "none"
             cells = [ok, None, None, None]
         else:
-            named = r["verdict"].split("(")[0] == r["true"]
+            named = normalised(r["verdict"]) == r["true"]
             stage = r["true"] in SHAKER_BLIND and r["verdict"] == "unexplained" and r["revealing_stage"] in ("static", "impact")
-            par = named and r["value"] is not None and r["truth"] and abs(r["value"] / r["truth"] - 1) <= 0.25
+            par = named and value is not None and truth is not None and all(
+                e in value and truth[e] and within(e, value[e], truth[e]) for e in truth)
             cells = [named or stage, par if named else None, r["shrink_pct"] >= 50 if named else None,
                      abs(r["kr_after"] / TRUE_KR - 1) <= 0.03 if named else None]
+        loc = r.get("located")
         right += bool(cells[0])
-        full += all(c is not False for c in cells) and cells[0]
-        show = ["yes" if c else "-" if c is None else "no" for c in cells]
+        full += all(c is not False for c in cells) and cells[0] and loc is not False
+        show = ["yes" if c else "-" if c is None else "no" for c in cells + [loc]]
         if cells[0] and r["true"] != "none" and r["verdict"] == "unexplained":
             show[0] = "stage (" + r["revealing_stage"] + ")"
         print(f"| {r['case']} | " + " | ".join(show) + " |")

@@ -272,8 +272,8 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       const ResidualSpectra sp = r.spectra(pred, dyn.lo, dyn.hi), sf = r.spectra(finer, dyn.lo, dyn.hi);
       Eigen::MatrixXd f(sp.Srr.rows(), sp.Srr.cols());
       for (Eigen::Index j = 0; j < f.rows(); ++j)
-        for (Eigen::Index i = 0; i < f.cols(); ++i) f(j, i) = sp.Srr(j, i) * sp.Sff[i] / sp.nEff + std::norm(sp.Srf(j, i) - sf.Srf(j, i));
-      dyn.floorOf.push_back(f);
+        for (Eigen::Index i = 0; i < f.cols(); ++i) f(j, i) = std::norm(sp.Srf(j, i) - sf.Srf(j, i));
+      dyn.modelFormOf.push_back(f);
     }
   }
   for (int f = 0; f < K; ++f) {
@@ -341,10 +341,21 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   // --- Candidates: independent of each other, so they run on `jobs` threads (the model,
   // the records and FFTW's execute are read-only and thread-safe; each fit owns its data).
   const int jobs = std::clamp(o.jobs, 1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  // A rig change that both the shaker records and two or more static/impact measurements
+  // see is also tried the other way round: fitted to those tests, with the shaker records
+  // fitting only support_kr and the damping (one mode in the band lets a sensor mass or a
+  // support joint trade against support_kr). The better ranked of the two is kept.
+  std::vector<char> bothWays(lib.candidates.size(), 0);
+  for (size_t i = 0; i < lib.candidates.size(); ++i)
+    if (canFitRigStagesFirst(base, lib.candidates[i])) bothWays[i] = 1, steps.addToTotal(K + 1);
   rep.candidates.resize(lib.candidates.size());
   parallelFor(lib.candidates.size(), jobs, [&](size_t i) {
     steps.checkCancel();
     rep.candidates[i] = evaluateHypothesis(base, {&lib.candidates[i]});
+    if (bothWays[i]) {
+      CandidateResult turned = evaluateHypothesis(base, {&lib.candidates[i]}, nullptr, true);
+      if (ranksBefore(turned, rep.candidates[i])) rep.candidates[i] = std::move(turned);
+    }
     steps.done(lib.candidates[i].name() + ": done");
   });
   std::stable_sort(rep.candidates.begin(), rep.candidates.end(), ranksBefore);
@@ -370,10 +381,18 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     const AnchorStart start{first, anchor->value, anchor->supportKrAfter};
     std::vector<const Candidate*> partners;
     long more = 0;
+    // Partners: the candidates that change a stage the first effect left open (the fixity
+    // stage is the shaker records' support_kr: whatever changes their fit changes it).
+    auto changesOpenStage = [&](const Candidate& c) {
+      return std::any_of(anchor->openAfter.begin(), anchor->openAfter.end(), [&](const std::string& st) {
+        if (st == "static") return c.affects(Stage::Static) && hasData(Stage::Static, sd);
+        if (st == "impact") return c.affects(Stage::Impact) && hasData(Stage::Impact, sd);
+        return c.affects(Stage::Dynamic) && haveDynamic;
+      });
+    };
     for (const Candidate& c : lib.candidates) {
       const bool shaker = c.affects(Stage::Dynamic) && haveDynamic;
-      const bool rig = (c.affects(Stage::Static) && hasData(Stage::Static, sd)) || (c.affects(Stage::Impact) && hasData(Stage::Impact, sd));
-      if (&c == first || (!shaker && !rig) || (!haveDynamic && !c.channel.empty())) continue;
+      if (&c == first || !changesOpenStage(c) || (!haveDynamic && !c.channel.empty())) continue;
       partners.push_back(&c);
       more += (shaker || (first->affects(Stage::Dynamic) && haveDynamic)) ? K + 1 : 1;
     }
@@ -387,11 +406,18 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     // A pair is named only when it explains significantly more than its first effect
     // alone, by the tests a single effect must pass against the baseline, applied to what
     // the first effect left: the held-out total lower by more than the significance level,
-    // and at least minShrinkPct of the remaining shrink gained.
+    // and at least minShrinkPct of the remaining shrink gained; and it must leave no stage
+    // open that the first effect closed (a second parameter that buys one stage's peaks
+    // with another's held-out data is no second effect).
     const double left = 100.0 - anchor->heldoutShrinkPct;
+    auto closedStaysClosed = [&](const CandidateResult& p) {
+      return std::all_of(p.openAfter.begin(), p.openAfter.end(), [&](const std::string& st) {
+        return std::find(anchor->openAfter.begin(), anchor->openAfter.end(), st) != anchor->openAfter.end();
+      });
+    };
     for (CandidateResult& p : rep.pairs)
       p.beatsSingle = p.significant && p.heldoutGap < anchor->heldoutGap - o.significanceZ &&
-                      p.heldoutShrinkPct - anchor->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left;
+                      p.heldoutShrinkPct - anchor->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left && closedStaysClosed(p);
     std::stable_sort(rep.pairs.begin(), rep.pairs.end(), [](const CandidateResult& a, const CandidateResult& b) {
       if (a.beatsSingle != b.beatsSingle) return a.beatsSingle;
       return ranksBefore(a, b);

@@ -10,8 +10,9 @@
 //    relative difference above the stage's resolution (0.5% stiffness, 0.1% frequency).
 //  - dynamic stage (shaker records): the residual of the substructure prediction
 //    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
-//    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum
-//    S_rr S_ff / n_eff / sum |S_yf|^2 (what noise alone leaves), z = (gap / floor - 1)
+//    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum of
+//    the noise terms (S_rr S_ff - |S_rf|^2) / (n_eff - 1) / sum |S_yf|^2 (what noise alone
+//    leaves, which the model's own error does not raise), z = (gap / floor - 1)
 //    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent), the
 //    median over the held-out records; a gap also needs gap - floor >= minDynamicExcess.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
@@ -69,6 +70,7 @@ struct MapCell {
   std::string stage, channel;
   double loHz = 0.0, hiHz = 0.0;
   double gap = 0.0, noiseFloor = 0.0;
+  double modelFormFloor = 0.0;  // the part of noiseFloor from the model's discretisation
   double residualEnergy = 0.0;  // sum S_rr / sum S_yy
   double psdLogRatio = 0.0;     // log10(sum S_yy / sum S_ss)
   double coherence = 0.0;       // mean |S_rf|^2 / (S_rr S_ff): residual coherence with the force

@@ -38,7 +38,9 @@ struct Dynamic {
   double krStatic = 0.0;
   int fitIterations = 30;  // DiagnosisOptions::fitIterations
   std::shared_ptr<ident::ReducedSubstructure> base;
-  std::vector<Eigen::MatrixXd> floorOf;  // per record: S_rr S_ff / n_eff of the baseline, fit band
+  // Per record and term of the fit band: |S_rf - S_rf(fine mesh)|^2 of the baseline, the
+  // model's discretisation, added to every model's noise floor (see `fine`).
+  std::vector<Eigen::MatrixXd> modelFormOf;
   // The session's substructure on a mesh twice as fine: what the model's own discretisation
   // changes in the predicted response is model-form uncertainty, not a gap, and joins the
   // noise floor (as the impact stage does with its frequencies).
@@ -84,15 +86,15 @@ struct Dynamic {
 struct GapSums {
   double num = 0.0, den = 0.0, floor = 0.0;
   long terms = 0;
-  // `floorOf`: the noise floor of each term. It is a property of the data, so every model
-  // is measured against the same one (the baseline's); a model's own S_rr would give a
-  // worse model a higher floor and flatter its gap.
-  void add(const ResidualSpectra& r, const Eigen::MatrixXd& floorOf) {
+  // The floor of each term: the residual's noise (residualNoise: the part incoherent with
+  // the force, which a model's own error does not raise) and `modelForm`, the baseline's
+  // discretisation.
+  void add(const ResidualSpectra& r, const Eigen::MatrixXd& modelForm) {
     for (Eigen::Index j = 0; j < r.Srf.rows(); ++j)
       for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
         num += std::norm(r.Srf(j, i));
         den += std::norm(r.Syf(j, i));
-        floor += floorOf(j, i);
+        floor += residualNoise(r, j, i) + modelForm(j, i);
         ++terms;
       }
   }
@@ -245,6 +247,14 @@ struct AnchorStart {
 };
 
 // The hypothesis "the session's model plus the effects `cs`" (one or two), evaluated.
-CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor = nullptr);
+// `rigStagesFirst`: the effects are fitted to the static and impact tests only (checked by
+// leaving one measurement out) and the shaker records fit support_kr and the damping with
+// them held there (checked on the held-out records): for a rig change that the one mode in
+// the shaker band would trade against support_kr.
+CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor = nullptr,
+                                   bool rigStagesFirst = false);
+// A rig change the shaker records see whose static/impact tests have two or more
+// measurements it changes: it can be fitted there first.
+bool canFitRigStagesFirst(const Baseline& b, const Candidate& c);
 
 }  // namespace spud::diag::detail

@@ -8,7 +8,7 @@ namespace {
 
 ordered_json cellJson(const MapCell& c) {
   return {{"stage", c.stage}, {"channel", c.channel}, {"band_hz", {c.loHz, c.hiHz}}, {"gap", c.gap},
-          {"noise_floor", c.noiseFloor}, {"significant", c.significant}, {"residual_energy", c.residualEnergy},
+          {"noise_floor", c.noiseFloor}, {"model_form_floor", c.modelFormFloor}, {"significant", c.significant}, {"residual_energy", c.residualEnergy},
           {"psd_log_ratio", c.psdLogRatio}, {"residual_coherence", c.coherence}};
 }
 

@@ -71,7 +71,10 @@ class DynamicFit {
         const ResidualSpectra s = d_.records[static_cast<size_t>(r)].spectra(pred, d_.lo, d_.hi);
         Eigen::MatrixXd w(s.Srf.rows(), s.Srf.cols());
         for (Eigen::Index j = 0; j < w.rows(); ++j)
-          for (Eigen::Index i = 0; i < w.cols(); ++i) w(j, i) = std::sqrt(s.nEff / std::max(s.Srr(j, i) * s.Sff[i], 1e-300));
+          for (Eigen::Index i = 0; i < w.cols(); ++i)
+            // The noise of the term, not the start model's whole S_rr: a start far off (a
+            // baseline on its bound) would otherwise de-weight the lines where it is wrong.
+            w(j, i) = 1.0 / std::sqrt(std::max(residualNoise(s, j, i), 1e-300));
         weights_.push_back(w);
         count_ += 2 * w.size();
       }
@@ -199,7 +202,7 @@ GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::ve
   GapSums g;
   for (int r : recs) {
     GapSums one;
-    one.add(d.records[static_cast<size_t>(r)].spectra(pred, d.lo, d.hi), d.floorOf[static_cast<size_t>(r)]);
+    one.add(d.records[static_cast<size_t>(r)].spectra(pred, d.lo, d.hi), d.modelFormOf[static_cast<size_t>(r)]);
     g.add(one);
   }
   return g;
@@ -224,7 +227,7 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
   for (Eigen::Index j = 0; j < J; ++j)
     for (double lo = 0.0; lo < nyq - 1e-9; lo += bandWidth) {
       const double hi = std::min(lo + bandWidth, nyq);
-      double num = 0, den = 0, fl = 0, rr = 0, yy = 0, ss = 0, coh = 0;
+      double num = 0, den = 0, fl = 0, form = 0, rr = 0, yy = 0, ss = 0, coh = 0;
       long m = 0;
       for (size_t rec = 0; rec < all.size(); ++rec) {
         const ResidualSpectra& s = all[rec];
@@ -232,8 +235,8 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
           if (s.freqHz[i] < lo || s.freqHz[i] >= hi) continue;
           num += std::norm(s.Srf(j, i));
           den += std::norm(s.Syf(j, i));
-          fl += s.Srr(j, i) * s.Sff[i] / s.nEff;
-          if (!fineAll.empty()) fl += std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i));
+          fl += residualNoise(s, j, i);
+          if (!fineAll.empty()) form += std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i));
           rr += s.Srr(j, i), yy += s.Syy(j, i), ss += s.Sss(j, i);
           coh += std::norm(s.Srf(j, i)) / std::max(s.Srr(j, i) * s.Sff[i], 1e-300);
           ++m;
@@ -245,15 +248,14 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
       c.channel = d.session->channels[static_cast<size_t>(d.plan.internal[static_cast<size_t>(j)])].channel;
       c.loHz = lo, c.hiHz = hi;
       c.gap = den > 0 ? num / den : 0.0;
-      c.noiseFloor = den > 0 ? fl / den : 0.0;
       c.residualEnergy = yy > 0 ? rr / yy : 0.0;
       c.psdLogRatio = ss > 0 && yy > 0 ? std::log10(yy / ss) : 0.0;
       c.coherence = coh / static_cast<double>(m);
-      if (floors && cells.size() < floors->size()) {
-        const MapCell& b = (*floors)[cells.size()];
-        c.noiseFloor = b.noiseFloor;
-        fl = b.noiseFloor * den;
-      }
+      // A hypothesis's map keeps the baseline's discretisation part of the floor.
+      if (floors && cells.size() < floors->size()) form = (*floors)[cells.size()].modelFormFloor * den;
+      c.modelFormFloor = den > 0 ? form / den : 0.0;
+      fl += form;
+      c.noiseFloor = den > 0 ? fl / den : 0.0;
       c.significant = fl > 0 && (num / fl - 1.0) * std::sqrt(0.5 * static_cast<double>(m)) > zSig && c.gap - c.noiseFloor >= minExcess;
       cells.push_back(c);
     }

@@ -81,7 +81,14 @@ std::vector<Applied> appliedOf(const std::vector<const Candidate*>& cs, const st
 
 }  // namespace
 
-CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor) {
+bool canFitRigStagesFirst(const Baseline& b, const Candidate& c) {
+  if (!b.haveDynamic || !c.channel.empty() || !c.affects(Stage::Dynamic)) return false;
+  const std::vector<Stage> own = rigStagesOf({&c}, *b.stageData);
+  return !own.empty() && informativeMeasurements(*b.session, c, own, *b.stageData).size() >= 2;
+}
+
+CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor,
+                                   bool rigStagesFirst) {
   const Session& s = *b.session;
   const DiagnosisOptions& o = *b.options;
   const StageData& sd = *b.stageData;
@@ -115,12 +122,35 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
     return cr;
   }
   // The effects the shaker records see are fitted to them; the others to the static and
-  // impact tests, with the first ones held at their fitted values.
+  // impact tests, with the first ones held at their fitted values. `rigStagesFirst` turns
+  // this round: every effect is fitted to the static and impact tests, and the shaker
+  // records then fit the session's unknowns alone with the effects held there, so that
+  // they check the effect instead of trading it against support_kr.
   std::vector<const Candidate*> dynFx, rigFx;
-  for (const Candidate* c : cs) (c->affects(Stage::Dynamic) && b.haveDynamic ? dynFx : rigFx).push_back(c);
+  for (const Candidate* c : cs) (c->affects(Stage::Dynamic) && b.haveDynamic && !rigStagesFirst ? dynFx : rigFx).push_back(c);
+  const bool shakerStage = b.haveDynamic && std::any_of(cs.begin(), cs.end(), [](const Candidate* c) { return c->affects(Stage::Dynamic); });
+  // The stages the rig-side effects are fitted to.
+  const std::vector<Stage> rigFitStages = rigFx.empty() ? std::vector<Stage>{} : rigStagesOf(rigFx, sd);
+  cr.supportKrAfter = b.all.p.supportKr;
+  if (!rigFx.empty() && rigFitStages.empty()) {
+    cr.validated = false;
+    cr.checkedOn.push_back("none: no data of the stages it changes");
+    return cr;
+  }
+  std::vector<double> rigValues;
+  std::vector<Applied> heldInShakerFit;  // effects the shaker fits hold at their static/impact fit
+  if (rigStagesFirst) {
+    rigValues = fitRigEffects(s, rigFx, rigFitStages, sd, std::nullopt, {});
+    heldInShakerFit = appliedOf(rigFx, rigValues);
+  }
+  auto withHeld = [&](const std::vector<Applied>& fitted) {
+    std::vector<Applied> all = heldInShakerFit;
+    all.insert(all.end(), fitted.begin(), fitted.end());
+    return all;
+  };
   std::vector<Applied> dynApplied;
 
-  if (!dynFx.empty()) {
+  if (shakerStage) {
     const bool pin = std::any_of(dynFx.begin(), dynFx.end(), [](const Candidate* c) { return c->pinsSupportKr; });
     const Layout l{pin, dynFx};
     // Per effect, its starts: a pair's first effect from its own single fit; otherwise the
@@ -149,9 +179,11 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
     // pair also starts from its first effect's fixity.
     auto startsFrom = [&](const ident::SubstructureParameters& p) {
       std::vector<ident::SubstructureParameters> out{p};
-      if (rigStart && !pin && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
+      if ((rigStart || rigStagesFirst) && !pin && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
         out.push_back(p);
         out.back().supportKr = dyn.krStatic;
+        out.back().alpha = dyn.alphaRef, out.back().beta = dyn.betaRef;
+        if (rigStagesFirst) std::swap(out.front(), out.back());
       }
       if (anchorIsDynamic && !pin) {
         out.push_back(p);
@@ -165,13 +197,13 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
     double train = 0.0;
     for (int f = 0; f < K; ++f) {
       const auto trainRecs = complement(nrec, b.folds[static_cast<size_t>(f)]);
-      const FitResult fr = fitDynamic(dyn, trainRecs, l, {}, startsFrom(b.fold[static_cast<size_t>(f)].p), effectStarts);
+      const FitResult fr = fitDynamic(dyn, trainRecs, l, heldInShakerFit, startsFrom(b.fold[static_cast<size_t>(f)].p), effectStarts);
       if (const std::string n = convergenceNote(fr, cr.name() + ", fold " + std::to_string(f + 1)); !n.empty()) cr.warnings.push_back(n);
       train += fr.chi2 / static_cast<double>(fr.residuals);
-      held.add(dynamicGap(dyn, b.folds[static_cast<size_t>(f)], appliedOf(dynFx, fr.effectValues), fr.p));
+      held.add(dynamicGap(dyn, b.folds[static_cast<size_t>(f)], withHeld(appliedOf(dynFx, fr.effectValues)), fr.p));
       b.stepDone(cr.name() + ": fold " + std::to_string(f + 1) + " of " + std::to_string(K));
     }
-    const FitResult all = fitDynamic(dyn, allRecs, l, {}, startsFrom(b.all.p), effectStarts);
+    const FitResult all = fitDynamic(dyn, allRecs, l, heldInShakerFit, startsFrom(b.all.p), effectStarts);
     if (const std::string n = convergenceNote(all, cr.name() + ", every record"); !n.empty()) cr.warnings.push_back(n);
     for (size_t e = 0; e < dynFx.size(); ++e) store(dynFx[e], all.effectValues[e], e < all.effectSe.size() ? all.effectSe[e] : 0.0);
     dynApplied = appliedOf(dynFx, all.effectValues);
@@ -192,8 +224,9 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
     const double n = static_cast<double>(all.residuals);
     cr.bic = n * std::log(all.chi2 / n) + l.size() * std::log(n);
     cr.bicBaseline = n * std::log(b.all.chi2 / n) + Layout{}.size() * std::log(n);
-    cr.fittedOn.push_back("dynamic");
-    cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records)");
+    cr.fittedOn.push_back(rigStagesFirst ? "dynamic (support_kr and damping only)" : "dynamic");
+    cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records" +
+                           (rigStagesFirst ? ", the effect held at its static/impact fit)" : ")"));
     cr.stageZBefore["dynamic"] = b.stage(Stage::Dynamic).z;
     cr.stageZAfter["dynamic"] = held.medianZ();
     openAt["dynamic"] = held.medianZ() > o.significanceZ && held.gap() - held.noiseFloor() >= o.minDynamicExcess;
@@ -209,20 +242,11 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
         cr.stageZAfter["fixity"] = cr.stageZBefore["fixity"];
       }
     }
-    cr.mapAfter = gapMap(dyn, dynApplied, all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &b.map);
-  } else {
-    cr.supportKrAfter = b.all.p.supportKr;
+    cr.mapAfter = gapMap(dyn, withHeld(dynApplied), all.p, o.bandWidthHz, o.significanceZ, o.minDynamicExcess, &b.map);
   }
 
-  // The stages the rig-only effects are fitted to (they change nothing in the shaker band).
-  const std::vector<Stage> rigFitStages = rigFx.empty() ? std::vector<Stage>{} : rigStagesOf(rigFx, sd);
   if (!rigFx.empty()) {
-    if (rigFitStages.empty()) {
-      cr.validated = false;
-      cr.checkedOn.push_back("none: no data of the stages it changes");
-      return cr;
-    }
-    const std::vector<double> v = fitRigEffects(s, rigFx, rigFitStages, sd, std::nullopt, dynApplied);
+    const std::vector<double> v = rigStagesFirst ? rigValues : fitRigEffects(s, rigFx, rigFitStages, sd, std::nullopt, dynApplied);
     for (size_t i = 0; i < rigFx.size(); ++i) store(rigFx[i], v[i], 0.0), markIfAtBound(*rigFx[i], v[i]);
     for (Stage st : rigFitStages) cr.fittedOn.push_back(toString(st));
     // Leave one measurement out: each measurement the effects change is predicted by a fit
@@ -252,12 +276,12 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
         cr.checkedOn.push_back(std::string(toString(st)) + " (each measurement predicted from a fit to the others)");
       }
     } else {
-      cr.validated = !dynFx.empty();
+      cr.validated = shakerStage;
       cr.checkedOn.push_back(informative.empty() ? std::string("none: no measurement changes with it")
                                                  : "none: only one measurement changes with it (" +
                                                        measurementName(informative[0], s.rig, sd) + ")");
     }
-    if (dynFx.empty()) {
+    if (!shakerStage) {
       double chi2 = 0.0, chi2b = 0.0;
       int n = 0;
       for (Stage st : rigFitStages) {

@@ -7,7 +7,7 @@
 // averaging. Measurement noise on any substructure channel is uncorrelated with the
 // force, so E[S_rf] = 0 when the model is right, whatever the noise (the errors-in-
 // variables trap of issue 6 does not bias it), and Var(S_rf) = S_rr S_ff / n_eff gives
-// the noise floor from the data themselves.
+// the noise floor from the data themselves (residualNoise below).
 #include <Eigen/Core>
 #include <complex>
 #include <functional>
@@ -44,6 +44,18 @@ struct ResidualSpectra {
   Eigen::VectorXd Sff;
   double nEff = 1.0;       // equivalent number of independent averages
 };
+
+// The noise part of |S_rf|^2 on one output and line: E|S_rf|^2 = |S_rf,true|^2 +
+// S_rr S_ff / n_eff, and (S_rr S_ff - |S_rf|^2) / (n_eff - 1) estimates that second term
+// without bias under no model error. Model error is driven by the force, so it is coherent
+// with it and leaves this estimate alone: a wrong model does not raise its own floor, and
+// a baseline far off (heavily damped, on a bound) does not lower the floor the others are
+// measured against. Floored at 1% of S_rr S_ff / (n_eff - 1), where the residual is nearly
+// all model error.
+inline double residualNoise(const ResidualSpectra& s, Eigen::Index j, Eigen::Index i) {
+  const double all = s.Srr(j, i) * s.Sff[i];
+  return std::max(all - std::norm(s.Srf(j, i)), 0.01 * all) / std::max(s.nEff - 1.0, 1.0);
+}
 
 class InstrumentResidual {
  public:
