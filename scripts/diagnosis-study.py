@@ -156,7 +156,7 @@ def main():
         if "+" in v["effect"] and d.get("pairs"):
             named = d["pairs"][0]
         value = None
-        if named and normalised(v["effect"]) == true:
+        if named and blocks and normalised(v["effect"]) == true:
             value = {base_effect(k.split(".")[0]) if "." in k else base_effect(named["effect"]): x
                      for k, x in named["parameters"].items()}
         row = {"case": name, "true": true, "verdict": v["effect"], "revealing_stage": v["revealing_stage"],

@@ -240,7 +240,11 @@ void DiagnosisPage::showResult(const Result& r) {
   json_ = std::make_shared<nlohmann::ordered_json>(r.json);
   progress_->setValue(progress_->maximum());
   verdict_->setText(QString::fromStdString(r.report.verdict.sentence));
-  if (!r.report.location.region.empty()) location_->setText(tr("Located: %1").arg(QString::fromStdString(r.report.location.region)));
+  QString located;
+  if (!r.report.location.region.empty()) located = tr("Located: %1").arg(QString::fromStdString(r.report.location.region));
+  if (!r.report.location.explainedAt.empty())
+    located += (located.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Explained at: %1").arg(QString::fromStdString(r.report.location.explainedAt));
+  location_->setText(located);
   plot::FigurePtr map = report::makeDiagnosisGapMapFigure(r.json);
   map_->setFigure(map);
   if (!map) map_->setPlaceholder(mapPlaceholder(doc_->session()));

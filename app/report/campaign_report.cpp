@@ -176,7 +176,11 @@ void diagnosisSection(std::ostringstream& o, const ordered_json& c) {
       t.row({escapeHtml(stage), num(g, "measurements", "%.0f"), num(g, "gap", "%.4g"), num(g, "noise_floor", "%.4g"), num(g, "z", "%.3g"),
              g.value("significant", false) ? "<b>yes</b>" : "no"});
   }
-  if ((*r)["baseline"].contains("location")) o << "<p>Located: " << text((*r)["baseline"]["location"], "region") << "</p>\n";
+  if ((*r)["baseline"].contains("location")) {
+    const ordered_json& loc = (*r)["baseline"]["location"];
+    o << "<p>Located: " << text(loc, "region") << "</p>\n";
+    if (loc.contains("explained_at") && !text(loc, "explained_at").empty()) o << "<p>Explained at: " << text(loc, "explained_at") << "</p>\n";
+  }
   {
     Table t(o, {"candidate effect", "parameter", "held-out shrink (%)", "significant", "support k<sub>r</sub> after"});
     // The single candidates, then the pairs tried when none closed the gap (their

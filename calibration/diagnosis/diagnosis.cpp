@@ -49,12 +49,16 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
     if (g.significant && (!strongest || g.z > strongest->z)) strongest = &g;
   if (!top || (strongest && strongest->stage != "dynamic")) {
     if (strongest) loc.stage = strongest->stage;
-    const bool dynamicGap = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) { return g.stage == "dynamic" && g.significant; });
+    // The shaker records disagree when their residual does or when the fixity they give is
+    // far from the spring test's: both stages are the instrumented substructure's.
+    const bool dynamicGap = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) {
+      return (g.stage == "dynamic" || g.stage == "fixity") && g.significant;
+    });
     const bool dynamicData = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) { return g.stage == "dynamic" && g.measurements > 0; });
     if (!loc.stage.empty() && !dynamicData)
       loc.region = "the " + loc.stage + " stage disagrees; without shaker records the instrumented substructure cannot be told from the rest of the rig";
     else if (!loc.stage.empty())
-      loc.region = dynamicGap ? "the " + loc.stage + " stage disagrees most; the shaker records' substructure response disagrees too (see the map)"
+      loc.region = dynamicGap ? "the " + loc.stage + " stage disagrees most; the shaker records' substructure response disagrees too (see the map and the fixity stage)"
                               : "outside the instrumented substructure: the " + loc.stage +
                                     " stage disagrees while the shaker records' substructure response is at the noise floor (legs above the "
                                     "interface, leg joints, hull or supports of the other legs)";
@@ -441,6 +445,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     v.effect = p.name();
     v.heldoutShrinkPct = p.heldoutShrinkPct;
     v.supportKrAfter = p.supportKrAfter;
+    rep.location.explainedAt = whereItActs(*libraryCandidate(p.first().name()), s) + "; and " + whereItActs(*libraryCandidate(p.also.front().name()), s);
     const double tol = 100.0 * o.significanceZ / std::max(p.heldoutBefore, 1e-9);
     for (const CandidateResult& q : rep.pairs)
       if (&q != &p && q.beatsSingle && std::abs(q.heldoutShrinkPct - p.heldoutShrinkPct) <= tol) v.equallyLikely.push_back(q.name());
@@ -512,9 +517,8 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   v.effect = top->name();
   v.heldoutShrinkPct = top->heldoutShrinkPct;
   v.supportKrAfter = top->supportKrAfter;
-  const Candidate* topC = nullptr;
-  for (const Candidate& c : lib.candidates)
-    if (c.name() == top->name()) topC = &c;
+  const Candidate* topC = libraryCandidate(top->name());
+  if (topC) rep.location.explainedAt = whereItActs(*topC, s);
   for (const CandidateResult& c : rep.candidates) {
     if (&c == top || !c.significant) continue;
     const double tol = 100.0 * o.significanceZ / std::max(top->heldoutBefore, 1e-9);

@@ -90,7 +90,10 @@ struct GapLocation {
   std::string stage;
   std::vector<std::string> channels;
   double loHz = 0.0, hiHz = 0.0;
-  std::string region;
+  std::string region;  // from the map and the stages
+  // Where the effects of the verdict act (empty without an explaining hypothesis): the
+  // residual projected on the candidates' own patterns, which the fits do.
+  std::string explainedAt;
 };
 
 // One effect of a hypothesis with its fitted parameter.

@@ -71,7 +71,8 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
   base["stages"] = stages;
   base["map"] = map;
   base["location"] = {{"stage", r.location.stage}, {"channels", r.location.channels},
-                      {"band_hz", {r.location.loHz, r.location.hiHz}}, {"region", r.location.region}};
+                      {"band_hz", {r.location.loHz, r.location.hiHz}}, {"region", r.location.region},
+                      {"explained_at", r.location.explainedAt}};
   base["support_kr_static"] = r.supportKrStatic;
   base["support_kr"] = r.supportKrBefore;
   base["records_support_kr"] = r.recordKr;

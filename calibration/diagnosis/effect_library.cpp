@@ -117,6 +117,31 @@ std::vector<ChannelSpec> applyToChannels(const std::vector<ChannelSpec>& channel
   return out;
 }
 
+std::string whereItActs(const Candidate& c, const Session& s) {
+  const int leg = s.identification ? s.identification->substructure.leg : 0;
+  const std::string legName = leg < static_cast<int>(s.rig.legs.size()) ? "leg " + s.rig.legs[static_cast<size_t>(leg)].id : "the instrumented leg";
+  if (c.effect == "leg_support_joint") return "the joints between the legs and their supports (the bottom of " + legName + "'s substructure)";
+  if (c.effect == "leg_hull_joint") return "the joints between the legs and the hull (above the instrumented substructure)";
+  if (c.effect == "support_translation") return "the support pivots (the bottom of every leg)";
+  if (c.effect == "hull_mass") return "the hull";
+  if (c.effect == "sensor_mass") {
+    std::string at;
+    std::vector<double> heights;
+    for (const ChannelSpec& ch : s.channels)
+      if (!ch.at.isHull() && ch.at.leg == leg && std::none_of(heights.begin(), heights.end(), [&](double h) { return std::abs(h - ch.at.height) < 1e-9; }))
+        heights.push_back(ch.at.height);
+    for (size_t i = 0; i < heights.size(); ++i) at += (i ? ", " : "") + std::to_string(heights[i]).substr(0, 5);
+    return "the sensors on " + legName + " (at " + at + " m)";
+  }
+  for (const ChannelSpec& ch : s.channels)
+    if (ch.channel == c.channel) {
+      const std::string h = ch.at.isHull() ? "on the hull" : "at " + std::to_string(ch.at.height).substr(0, 5) + " m on " + legName;
+      if (c.effect == "sensor_position") return "the position of " + ch.channel + "'s sensor (" + h + ")";
+      return ch.channel + "'s own sensor and acquisition (" + ch.quantity + ", " + h + ")";
+    }
+  return c.name();
+}
+
 std::complex<double> channelGain(const Candidate& c, double value, const ChannelSpec& channel, double omega) {
   using C = std::complex<double>;
   if (channel.channel != c.channel) return 1.0;

@@ -55,6 +55,11 @@ std::vector<ChannelSpec> applyToChannels(const std::vector<ChannelSpec>& channel
 // 1 for channels the candidate does not act on.
 std::complex<double> channelGain(const Candidate& c, double value, const ChannelSpec& channel, double omega);
 
+// Where on the rig the candidate acts, in words ("the support joints at the bottom of the
+// legs", "channel CH5's own acquisition", ...): the location of the gap once a hypothesis
+// explains it.
+std::string whereItActs(const Candidate& c, const Session& s);
+
 std::vector<std::string> effectNames();
 
 }  // namespace spud::diag

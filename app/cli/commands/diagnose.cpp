@@ -48,6 +48,7 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& /*err*/) {
     for (const auto& d : g.details) out << "    " << d << "\n";
   }
   if (!r.location.region.empty()) out << "Gap located: " << r.location.region << "\n";
+  if (!r.location.explainedAt.empty()) out << "Explained at: " << r.location.explainedAt << "\n";
   out << "Candidates (best first):\n";
   for (const auto& c : r.candidates) {
     out << "  " << c.name() << ": ";

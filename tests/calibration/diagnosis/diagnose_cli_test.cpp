@@ -55,6 +55,10 @@ TEST(DiagnoseCli, DemoCampaignsHullJointIsFoundFromTheStaticAndImpactStages) {
   EXPECT_EQ(v["effect"], "leg_hull_joint") << v["sentence"];
   EXPECT_TRUE(d["baseline"]["stages"]["static"]["significant"].get<bool>());
   EXPECT_NE(d["baseline"]["location"]["stage"], "dynamic");
+  EXPECT_NE(d["baseline"]["location"]["region"].get<std::string>().find("outside the instrumented substructure"), std::string::npos)
+      << d["baseline"]["location"].dump();
+  EXPECT_NE(d["baseline"]["location"]["explained_at"].get<std::string>().find("the legs and the hull"), std::string::npos)
+      << d["baseline"]["location"].dump();
   const json& c = candidate(d, "leg_hull_joint");
   EXPECT_NEAR(c["parameters"]["kr"].get<double>(), 1e4, 0.25e4);
   EXPECT_FALSE(c["stage_z_after"].contains("dynamic"));
@@ -180,6 +184,9 @@ TEST(DiagnoseCli, HullJointAndAChannelSkewTogetherAreFoundAsAPair) {
   EXPECT_EQ(single["open_after"], json::array({"dynamic"}));
   const json& p = pairResult(d, "leg_hull_joint+channel_skew(CH5)");
   EXPECT_TRUE(p["beats_single"].get<bool>());
+  const std::string at = d["baseline"]["location"]["explained_at"].get<std::string>();
+  EXPECT_NE(at.find("the legs and the hull"), std::string::npos) << at;
+  EXPECT_NE(at.find("CH5's own sensor and acquisition"), std::string::npos) << at;
   EXPECT_TRUE(p["open_after"].empty()) << p["open_after"].dump();
   EXPECT_NEAR(p["parameters"]["leg_hull_joint.kr"].get<double>(), 1e4, 0.25e4);
   EXPECT_NEAR(p["parameters"]["channel_skew(CH5).delay"].get<double>(), 2.6e-4, 0.25 * 2.6e-4);
@@ -187,7 +194,9 @@ TEST(DiagnoseCli, HullJointAndAChannelSkewTogetherAreFoundAsAPair) {
   EXPECT_GT(v["heldout_shrink_pct"].get<double>(), single["heldout_shrink_pct"].get<double>());
   EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
   for (const json& q : d["pairs"])
-    if (q["effect"] != p["effect"]) EXPECT_FALSE(q["beats_single"].get<bool>()) << q["effect"];
+    if (q["effect"] != p["effect"]) {
+      EXPECT_FALSE(q["beats_single"].get<bool>()) << q["effect"];
+    }
   fs::remove_all(dir);
 }
 
