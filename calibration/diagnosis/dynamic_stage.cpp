@@ -182,7 +182,7 @@ FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layou
       FitResult r = f.run(startVector(d, l, p, effectStarts.empty() ? none : effectStarts[e]));
       if (r.ok && r.chi2 < best.chi2) best = r;
     }
-  if (!best.ok) throw NumericalError("diagnosis: no dynamic fit converged");
+  if (!best.ok) throw NumericalError("no fit to the shaker records succeeded from any start (the model is non-physical at every one)");
   // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
   // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
   return best;

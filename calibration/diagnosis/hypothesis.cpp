@@ -87,17 +87,23 @@ bool canFitRigStagesFirst(const Baseline& b, const Candidate& c) {
   return !own.empty() && informativeMeasurements(*b.session, c, own, *b.stageData).size() >= 2;
 }
 
-CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor,
-                                   bool rigStagesFirst) {
+namespace {
+
+CandidateResult named(const std::vector<const Candidate*>& cs) {
+  CandidateResult cr;
+  cr.effect = cs[0]->effect, cr.channel = cs[0]->channel, cr.parameter = cs[0]->parameter, cr.unit = cs[0]->unit;
+  for (size_t i = 1; i < cs.size(); ++i) cr.also.push_back({cs[i]->effect, cs[i]->channel, cs[i]->parameter, cs[i]->unit});
+  return cr;
+}
+
+CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor, bool rigStagesFirst) {
   const Session& s = *b.session;
   const DiagnosisOptions& o = *b.options;
   const StageData& sd = *b.stageData;
   const Dynamic& dyn = *b.dynamic;
   const int K = static_cast<int>(b.folds.size()), nrec = b.haveDynamic ? b.records() : 0;
   const bool pair = cs.size() > 1;
-  CandidateResult cr;
-  cr.effect = cs[0]->effect, cr.channel = cs[0]->channel, cr.parameter = cs[0]->parameter, cr.unit = cs[0]->unit;
-  for (size_t i = 1; i < cs.size(); ++i) cr.also.push_back({cs[i]->effect, cs[i]->channel, cs[i]->parameter, cs[i]->unit});
+  CandidateResult cr = named(cs);
   // Fitted values are kept in cs's order; `store` also writes them into the result.
   std::vector<double> value(cs.size(), 0.0);
   auto store = [&](const Candidate* c, double v, double se) {
@@ -315,14 +321,43 @@ CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Ca
     const bool parameterAtBound = std::any_of(cs.begin(), cs.end(), [&](const Candidate* c) {
       return std::find(cr.atBound.begin(), cr.atBound.end(), label(*c)) != cr.atBound.end();
     });
+    // Nor one whose parameter the shaker records do not tell from no effect: a delay or a
+    // sensor offset (zero when absent) within two standard errors of zero. (A sensor offset
+    // of 0.65 +- 0.65 mm once "explained" a fixity the damping law had biased by 2%.)
     cr.significant = cr.validated && !parameterAtBound && cr.heldoutBefore - cr.heldoutGap > o.significanceZ &&
                      cr.heldoutShrinkPct >= o.minShrinkPct;
+    for (size_t i = 0; i < cs.size() && cr.significant; ++i) {
+      const EffectFit e = i == 0 ? cr.first() : cr.also[i - 1];
+      if (!cs[i]->logScale && cs[i]->start == 0.0 && e.stdError > 0.0 && std::abs(e.value) < 2.0 * e.stdError) {
+        cr.significant = false;
+        cr.warnings.push_back(cr.name() + ": not claimed, " + e.parameter + " = " + fmt(e.value) + " +- " + fmt(e.stdError) + " " + e.unit +
+                              " is within two standard errors of no effect");
+      }
+    }
   } else {
     cr.heldoutShrinkPct = 0.0;
     cr.validated = false;
     cr.checkedOn.push_back("(no significant gap, or no held-out data it can change)");
   }
   return cr;
+}
+
+}  // namespace
+
+CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor,
+                                   bool rigStagesFirst) {
+  try {
+    return evaluate(b, cs, anchor, rigStagesFirst);
+  } catch (const NumericalError& e) {
+    // A hypothesis the model cannot be fitted with (every start non-physical: a soft pivot
+    // with no support spring left) is reported as such; the others still stand.
+    CandidateResult cr = named(cs);
+    cr.validated = false;
+    cr.supportKrAfter = b.all.p.supportKr;
+    cr.checkedOn.push_back(std::string("none: ") + e.what());
+    cr.warnings.push_back(cr.name() + ": not evaluated, " + e.what());
+    return cr;
+  }
 }
 
 }  // namespace spud::diag::detail
