@@ -369,59 +369,68 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     return nullptr;
   };
 
-  // --- Greedy pairs: when the best single candidate leaves a stage's gap open, it is fitted
-  // again together with each other candidate. The best one is the first validated
-  // candidate that shrinks the held-out gap at all with its parameter inside its range.
-  const CandidateResult* anchor = nullptr;
+  // --- Greedy pairs: when the best single candidate leaves a stage's gap open, the two best
+  // are each fitted again together with every other candidate that changes a stage they
+  // left open. (From the best alone, two effects that each explain half once led to the
+  // wrong pair: a hull joint and a sensor mass ranked third and second behind a support
+  // translation.) A best one is a validated candidate that shrinks the held-out gap at
+  // all with its parameter inside its range.
+  std::vector<const CandidateResult*> anchors;
   for (const CandidateResult& c : rep.candidates)
-    if (c.validated && !c.fittedOn.empty() && c.heldoutShrinkPct > 0.0 &&
-        std::find(c.atBound.begin(), c.atBound.end(), c.parameter) == c.atBound.end()) {
-      anchor = &c;
-      break;
-    }
+    if (anchors.size() < 2 && c.validated && !c.fittedOn.empty() && c.heldoutShrinkPct > 0.0 &&
+        std::find(c.atBound.begin(), c.atBound.end(), c.parameter) == c.atBound.end())
+      anchors.push_back(&c);
+  const CandidateResult* best = anchors.empty() ? nullptr : anchors.front();
   const bool baselineGap = std::any_of(rep.stages.begin(), rep.stages.end(), [](const StageGap& g) { return g.significant; });
-  if (baselineGap && anchor && !anchor->openAfter.empty()) {
-    const Candidate* first = libraryCandidate(anchor->name());
-    const AnchorStart start{first, anchor->value, anchor->supportKrAfter};
-    std::vector<const Candidate*> partners;
-    long more = 0;
-    // Partners: the candidates that change a stage the first effect left open (the fixity
-    // stage is the shaker records' support_kr: whatever changes their fit changes it).
-    auto changesOpenStage = [&](const Candidate& c) {
-      return std::any_of(anchor->openAfter.begin(), anchor->openAfter.end(), [&](const std::string& st) {
-        if (st == "static") return c.affects(Stage::Static) && hasData(Stage::Static, sd);
-        if (st == "impact") return c.affects(Stage::Impact) && hasData(Stage::Impact, sd);
-        return c.affects(Stage::Dynamic) && haveDynamic;
-      });
+  if (baselineGap && best && !best->openAfter.empty()) {
+    struct PairJob {
+      const Candidate *first, *second;
+      AnchorStart start;
     };
-    for (const Candidate& c : lib.candidates) {
-      const bool shaker = c.affects(Stage::Dynamic) && haveDynamic;
-      if (&c == first || !changesOpenStage(c) || (!haveDynamic && !c.channel.empty())) continue;
-      partners.push_back(&c);
-      more += (shaker || (first->affects(Stage::Dynamic) && haveDynamic)) ? K + 1 : 1;
+    std::vector<PairJob> pairJobs;
+    long more = 0;
+    for (const CandidateResult* a : anchors) {
+      const Candidate* first = libraryCandidate(a->name());
+      // Partners: the candidates that change a stage this effect left open (the fixity
+      // stage is the shaker records' support_kr: whatever changes their fit changes it).
+      auto changesOpenStage = [&](const Candidate& c) {
+        return std::any_of(a->openAfter.begin(), a->openAfter.end(), [&](const std::string& st) {
+          if (st == "static") return c.affects(Stage::Static) && hasData(Stage::Static, sd);
+          if (st == "impact") return c.affects(Stage::Impact) && hasData(Stage::Impact, sd);
+          return c.affects(Stage::Dynamic) && haveDynamic;
+        });
+      };
+      auto tried = [&](const Candidate* c) {
+        return std::any_of(pairJobs.begin(), pairJobs.end(), [&](const PairJob& j) { return j.first == c && j.second == first; });
+      };
+      for (const Candidate& c : lib.candidates) {
+        if (&c == first || !changesOpenStage(c) || (!haveDynamic && !c.channel.empty()) || tried(&c)) continue;
+        pairJobs.push_back({first, &c, {first, a->value, a->supportKrAfter}});
+        more += ((c.affects(Stage::Dynamic) || first->affects(Stage::Dynamic)) && haveDynamic) ? K + 1 : 1;
+      }
     }
     steps.addToTotal(more);
-    rep.pairs.resize(partners.size());
-    parallelFor(partners.size(), jobs, [&](size_t i) {
+    rep.pairs.resize(pairJobs.size());
+    parallelFor(pairJobs.size(), jobs, [&](size_t i) {
       steps.checkCancel();
-      rep.pairs[i] = evaluateHypothesis(base, {first, partners[i]}, &start);
+      rep.pairs[i] = evaluateHypothesis(base, {pairJobs[i].first, pairJobs[i].second}, &pairJobs[i].start);
       steps.done(rep.pairs[i].name() + ": done");
     });
-    // A pair is named only when it explains significantly more than its first effect
-    // alone, by the tests a single effect must pass against the baseline, applied to what
-    // the first effect left: the held-out total lower by more than the significance level,
-    // and at least minShrinkPct of the remaining shrink gained; and it must leave no stage
-    // open that the first effect closed (a second parameter that buys one stage's peaks
+    // A pair is named only when it explains significantly more than the best single
+    // candidate, by the tests a single effect must pass against the baseline, applied to
+    // what that candidate left: the held-out total lower by more than the significance
+    // level, and at least minShrinkPct of the remaining shrink gained; and it must leave no
+    // stage open that the single closed (a second parameter that buys one stage's peaks
     // with another's held-out data is no second effect).
-    const double left = 100.0 - anchor->heldoutShrinkPct;
+    const double left = 100.0 - best->heldoutShrinkPct;
     auto closedStaysClosed = [&](const CandidateResult& p) {
       return std::all_of(p.openAfter.begin(), p.openAfter.end(), [&](const std::string& st) {
-        return std::find(anchor->openAfter.begin(), anchor->openAfter.end(), st) != anchor->openAfter.end();
+        return std::find(best->openAfter.begin(), best->openAfter.end(), st) != best->openAfter.end();
       });
     };
     for (CandidateResult& p : rep.pairs)
-      p.beatsSingle = p.significant && p.heldoutGap < anchor->heldoutGap - o.significanceZ &&
-                      p.heldoutShrinkPct - anchor->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left && closedStaysClosed(p);
+      p.beatsSingle = p.significant && p.heldoutGap < best->heldoutGap - o.significanceZ &&
+                      p.heldoutShrinkPct - best->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left && closedStaysClosed(p);
     std::stable_sort(rep.pairs.begin(), rep.pairs.end(), [](const CandidateResult& a, const CandidateResult& b) {
       if (a.beatsSingle != b.beatsSingle) return a.beatsSingle;
       return ranksBefore(a, b);
@@ -464,7 +473,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
                                             " changes it, " + (changes(p, st) ? q.name() : p.name()) + " does not";
     if (!v.equallyLikely.empty() && !v.discriminatingMeasurement)
       v.discriminatingMeasurement = "none of the stages tells them apart: a sensor at the location where their mode-shape changes differ";
-    const CandidateResult& single = *anchor;
+    const CandidateResult& single = *best;
     auto with = [](const EffectFit& e) { return e.name() + " (" + e.parameter + " = " + fmt(e.value) + (e.unit.empty() ? "" : " " + e.unit) + ")"; };
     std::ostringstream sent;
     sent << "The gap (" << v.revealingStage << " stage) is explained by two effects together, "

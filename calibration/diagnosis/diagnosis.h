@@ -124,8 +124,8 @@ struct CandidateResult {
   // Stages whose held-out gap is still significant with the hypothesis (statistically and
   // above the stage's resolution): empty when it closes the gap.
   std::vector<std::string> openAfter;
-  // A pair only: it explains significantly more of the held-out gap than its first effect
-  // alone (what the verdict needs before it names two effects).
+  // A pair only: it explains significantly more of the held-out gap than the best single
+  // candidate (what the verdict needs before it names two effects).
   bool beatsSingle = false;
   std::vector<MapCell> mapAfter;
   // "effect", "effect(channel)"; a pair: "first+second".
@@ -147,8 +147,9 @@ struct DiagnosisReport {
   int krScatterDof = 0;
   double supportKrStatic = 0.0, supportKrBefore = 0.0;
   std::vector<CandidateResult> candidates;  // best first
-  // Greedy pairs, tried when no single candidate closes the gap: the best single candidate
-  // with each other one, fitted jointly and checked on the same held-out data; best first.
+  // Greedy pairs, tried when no single candidate closes the gap: the two best single
+  // candidates each with the others that change a stage they left open, fitted jointly and
+  // checked on the same held-out data; best first.
   std::vector<CandidateResult> pairs;
   std::vector<NotTested> notTested;
   struct Verdict {
