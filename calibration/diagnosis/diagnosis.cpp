@@ -32,6 +32,12 @@ std::vector<std::vector<int>> makeFolds(int n, int k, std::uint64_t seed) {
   return folds;
 }
 
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+  return out;
+}
+
 GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std::vector<StageGap>& stages) {
   GapLocation loc;
   std::map<std::string, double> byChannel;
@@ -88,7 +94,7 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
   r << "leg " << s.rig.legs[static_cast<size_t>(leg)].id << " below the interface, ";
   if (hMin == hMax) r << "at " << hMin << " m (";
   else r << hMin << "-" << hMax << " m (";
-  for (size_t i = 0; i < loc.channels.size(); ++i) r << (i ? ", " : "") << loc.channels[i];
+  r << joined(loc.channels);
   r << "), " << lo << "-" << hi << " Hz";
   loc.region = r.str();
   return loc;
@@ -153,12 +159,6 @@ bool ranksBefore(const CandidateResult& a, const CandidateResult& b) {
   if (a.atBound.empty() != b.atBound.empty()) return a.atBound.empty();
   if (a.heldoutShrinkPct != b.heldoutShrinkPct) return a.heldoutShrinkPct > b.heldoutShrinkPct;
   return a.bic - a.bicBaseline < b.bic - b.bicBaseline;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
-  return out;
 }
 
 }  // namespace
@@ -509,16 +509,14 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
         tests += std::string(tests.empty() ? "" : "; ") + (st == Stage::Impact ? "an impact test (natural frequencies)" : "shaker records below the interface");
         if (!keeps.empty()) {
           tests += ", which ";
-          for (size_t i = 0; i < changes.size(); ++i) tests += (i ? ", " : "") + changes[i];
+          tests += joined(changes);
           tests += " would change and ";
-          for (size_t i = 0; i < keeps.size(); ++i) tests += (i ? ", " : "") + keeps[i];
+          tests += joined(keeps);
           tests += " would not";
         }
       }
       if (!tests.empty()) v.discriminatingMeasurement = tests;
-      std::string names;
-      for (size_t i = 0; i < v.equallyLikely.size(); ++i) names += (i ? ", " : "") + v.equallyLikely[i];
-      v.sentence += " " + names + " each reproduce it, with no held-out data to check them" +
+      v.sentence += " " + joined(v.equallyLikely) + " each reproduce it, with no held-out data to check them" +
                     (tests.empty() ? "." : "; the measurement that would: " + tests + ".");
     }
     return rep;
@@ -565,7 +563,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   sent << ".";
   if (!v.equallyLikely.empty()) {
     sent << " Equally consistent with the data: ";
-    for (size_t i = 0; i < v.equallyLikely.size(); ++i) sent << (i ? ", " : "") << v.equallyLikely[i];
+    sent << joined(v.equallyLikely);
     sent << "; to tell them apart: " << *v.discriminatingMeasurement << ".";
   }
   v.sentence = sent.str();
