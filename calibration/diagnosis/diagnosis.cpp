@@ -496,8 +496,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     std::vector<const Candidate*> fitting;
     for (const CandidateResult& c : rep.candidates)
       if (!c.validated && !c.fittedOn.empty() && c.atBound.empty() && c.trainGap <= 1.0 + o.significanceZ * std::sqrt(2.0))
-        for (const Candidate& lc : lib.candidates)
-          if (lc.name() == c.name()) fitting.push_back(&lc), v.equallyLikely.push_back(c.name());
+        if (const Candidate* lc = libraryCandidate(c.name())) fitting.push_back(lc), v.equallyLikely.push_back(c.name());
     if (!fitting.empty()) {
       std::string tests;
       for (Stage st : {Stage::Impact, Stage::Dynamic}) {

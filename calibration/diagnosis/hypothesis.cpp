@@ -79,16 +79,6 @@ std::vector<Applied> appliedOf(const std::vector<const Candidate*>& cs, const st
   return out;
 }
 
-}  // namespace
-
-bool canFitRigStagesFirst(const Baseline& b, const Candidate& c) {
-  if (!b.haveDynamic || !c.channel.empty() || !c.affects(Stage::Dynamic)) return false;
-  const std::vector<Stage> own = rigStagesOf({&c}, *b.stageData);
-  return !own.empty() && informativeMeasurements(*b.session, c, own, *b.stageData).size() >= 2;
-}
-
-namespace {
-
 CandidateResult named(const std::vector<const Candidate*>& cs) {
   CandidateResult cr;
   cr.effect = cs[0]->effect, cr.channel = cs[0]->channel, cr.parameter = cs[0]->parameter, cr.unit = cs[0]->unit;
@@ -104,13 +94,16 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
   const int K = static_cast<int>(b.folds.size()), nrec = b.haveDynamic ? b.records() : 0;
   const bool pair = cs.size() > 1;
   CandidateResult cr = named(cs);
-  // Fitted values are kept in cs's order; `store` also writes them into the result.
-  std::vector<double> value(cs.size(), 0.0);
   auto store = [&](const Candidate* c, double v, double se) {
     const size_t i = static_cast<size_t>(std::find(cs.begin(), cs.end(), c) - cs.begin());
-    value[i] = v;
     if (i == 0) cr.value = v, cr.stdError = se;
     else cr.also[i - 1].value = v, cr.also[i - 1].stdError = se;
+  };
+  // Every effect at its fitted value, in cs's order.
+  auto fitted = [&] {
+    std::vector<Applied> out{{cs[0], cr.value}};
+    for (size_t i = 1; i < cs.size(); ++i) out.push_back({cs[i], cr.also[i - 1].value});
+    return out;
   };
   // How a parameter is named in atBound: a pair has two, possibly of the same name.
   auto label = [&](const Candidate& c) { return pair ? c.name() + "." + c.parameter : c.parameter; };
@@ -180,9 +173,12 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
     }
     const std::vector<std::vector<double>> effectStarts = combinations(perEffect);
     const bool anchorIsDynamic = anchor && std::find(dynFx.begin(), dynFx.end(), anchor->effect) != dynFx.end();
-    // That rig start comes with support_kr at the spring test's value: the hypothesis the
-    // static and impact tests point to, where the baseline's kr absorbed the effect. A
-    // pair also starts from its first effect's fixity.
+    // That rig start comes with support_kr at the spring test's value and the session's
+    // damping: the hypothesis the static and impact tests point to, where the baseline's kr
+    // and damping absorbed the effect. Held at its static/impact fit, the effect starts
+    // there first: the fits' weights come from the first start, and the baseline's (kr or
+    // damping on a bound, say) is far from that hypothesis. A pair also starts from its
+    // first effect's fixity.
     auto startsFrom = [&](const ident::SubstructureParameters& p) {
       std::vector<ident::SubstructureParameters> out{p};
       if ((rigStart || rigStagesFirst) && !pin && dyn.krStatic > dyn.kr.min && dyn.krStatic < dyn.kr.max) {
@@ -288,10 +284,11 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
                                                        measurementName(informative[0], s.rig, sd) + ")");
     }
     if (!shakerStage) {
+      const RigSpec rig = rigWith(s, fitted());
       double chi2 = 0.0, chi2b = 0.0;
       int n = 0;
       for (Stage st : rigFitStages) {
-        const StageGap g = stageOf(st, rigWith(s, appliedOf(cs, value)), sd, o.significanceZ);
+        const StageGap g = stageOf(st, rig, sd, o.significanceZ);
         chi2 += g.gap * g.measurements, n += g.measurements;
         chi2b += b.stage(st).gap * g.measurements;
       }
@@ -301,9 +298,10 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
     }
   }
   // Stages the fits never saw, predicted with the fitted values.
+  const RigSpec predicted = rigWith(s, fitted());
   for (Stage st : rigStages) {
     if (std::find(rigFitStages.begin(), rigFitStages.end(), st) != rigFitStages.end()) continue;
-    const StageGap g = stageOf(st, rigWith(s, appliedOf(cs, value)), sd, o.significanceZ);
+    const StageGap g = stageOf(st, predicted, sd, o.significanceZ);
     cr.stageZBefore[toString(st)] = b.stage(st).z;
     cr.stageZAfter[toString(st)] = g.z;
     openAt[toString(st)] = g.significant;
@@ -343,6 +341,12 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
 }
 
 }  // namespace
+
+bool canFitRigStagesFirst(const Baseline& b, const Candidate& c) {
+  if (!b.haveDynamic || !c.channel.empty() || !c.affects(Stage::Dynamic)) return false;
+  const std::vector<Stage> own = rigStagesOf({&c}, *b.stageData);
+  return !own.empty() && informativeMeasurements(*b.session, c, own, *b.stageData).size() >= 2;
+}
 
 CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor,
                                    bool rigStagesFirst) {
