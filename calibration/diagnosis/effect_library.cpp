@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "calibration/diagnosis/diagnosis_internal.h"
 #include "core/util/error.h"
 
 namespace spud::diag {
@@ -87,9 +88,25 @@ Library candidateLibrary(const Session& s, const std::string& wanted) {
   return lib;
 }
 
+namespace {
+
+int instrumentedLeg(const Session& s) { return s.identification ? s.identification->substructure.leg : 0; }
+
+// The sensor locations on the instrumented leg, each height once (a triax and a gyro in
+// one block are one location).
+std::vector<Location> sensorLocations(const Session& s) {
+  std::vector<Location> at;
+  for (const ChannelSpec& ch : s.channels)
+    if (!ch.at.isHull() && ch.at.leg == instrumentedLeg(s) &&
+        std::none_of(at.begin(), at.end(), [&](const Location& l) { return std::abs(l.height - ch.at.height) < 1e-9; }))
+      at.push_back(ch.at);
+  return at;
+}
+
+}  // namespace
+
 RigSpec applyToRig(const RigSpec& rig, const Candidate& c, double value, const Session& s) {
   RigSpec r = rig;
-  const int instrumentedLeg = s.identification ? s.identification->substructure.leg : 0;
   for (int i = 0; i < static_cast<int>(r.legs.size()); ++i) {
     LegSpec& leg = r.legs[i];
     const double m = leg.multiplicity;  // per physical leg, as the virtual lab states it
@@ -98,14 +115,8 @@ RigSpec applyToRig(const RigSpec& rig, const Candidate& c, double value, const S
     if (c.effect == "support_translation") leg.support.kx = m * value;
   }
   if (c.effect == "hull_mass") r.hull.mass *= value;
-  if (c.effect == "sensor_mass") {
-    std::vector<Location> at;
-    for (const ChannelSpec& ch : s.channels)
-      if (!ch.at.isHull() && ch.at.leg == instrumentedLeg &&
-          std::none_of(at.begin(), at.end(), [&](const Location& l) { return std::abs(l.height - ch.at.height) < 1e-9; }))
-        at.push_back(ch.at);
-    for (const Location& l : at) r.lumpedMasses.push_back({l, value, 0.0, "sensor mass (diagnosis)"});
-  }
+  if (c.effect == "sensor_mass")
+    for (const Location& l : sensorLocations(s)) r.lumpedMasses.push_back({l, value, 0.0, "sensor mass (diagnosis)"});
   return r;
 }
 
@@ -118,7 +129,7 @@ std::vector<ChannelSpec> applyToChannels(const std::vector<ChannelSpec>& channel
 }
 
 std::string whereItActs(const Candidate& c, const Session& s) {
-  const int leg = s.identification ? s.identification->substructure.leg : 0;
+  const int leg = instrumentedLeg(s);
   const std::string legName = leg < static_cast<int>(s.rig.legs.size()) ? "leg " + s.rig.legs[static_cast<size_t>(leg)].id : "the instrumented leg";
   if (c.effect == "leg_support_joint") return "the joints between the legs and their supports (the bottom of " + legName + "'s substructure)";
   if (c.effect == "leg_hull_joint") return "the joints between the legs and the hull (above the instrumented substructure)";
@@ -126,16 +137,12 @@ std::string whereItActs(const Candidate& c, const Session& s) {
   if (c.effect == "hull_mass") return "the hull";
   if (c.effect == "sensor_mass") {
     std::string at;
-    std::vector<double> heights;
-    for (const ChannelSpec& ch : s.channels)
-      if (!ch.at.isHull() && ch.at.leg == leg && std::none_of(heights.begin(), heights.end(), [&](double h) { return std::abs(h - ch.at.height) < 1e-9; }))
-        heights.push_back(ch.at.height);
-    for (size_t i = 0; i < heights.size(); ++i) at += (i ? ", " : "") + std::to_string(heights[i]).substr(0, 5);
+    for (const Location& l : sensorLocations(s)) at += (at.empty() ? "" : ", ") + detail::fmt(l.height);
     return "the sensors on " + legName + " (at " + at + " m)";
   }
   for (const ChannelSpec& ch : s.channels)
     if (ch.channel == c.channel) {
-      const std::string h = ch.at.isHull() ? "on the hull" : "at " + std::to_string(ch.at.height).substr(0, 5) + " m on " + legName;
+      const std::string h = ch.at.isHull() ? "on the hull" : "at " + detail::fmt(ch.at.height) + " m on " + legName;
       if (c.effect == "sensor_position") return "the position of " + ch.channel + "'s sensor (" + h + ")";
       return ch.channel + "'s own sensor and acquisition (" + ch.quantity + ", " + h + ")";
     }
