@@ -179,16 +179,6 @@ def magnitude_of(case):
     return part if part.startswith("m") else "-"
 
 
-def values_of(r):
-    """The row's fitted and true parameters as {effect: value} (older rows held one number)."""
-    value, truth = r["value"], r["truth"]
-    if value is not None and not isinstance(value, dict):
-        value = {r["true"]: value}
-    if truth is not None and not isinstance(truth, dict):
-        truth = {r["true"]: truth}
-    return value, truth
-
-
 def within(effect, fitted, truth, tolerance=0.25):
     # hull_mass is a factor on the hull's mass: what is recovered is its change from 1.
     if EFFECTS[effect][0] == "factor":
@@ -225,7 +215,7 @@ def print_tables(rows):
     print("\n| case | verdict | stage | parameter (fitted / truth) | held-out shrink % | kr before -> after (truth 550) | s |")
     print("|---|---|---|---|---|---|---|")
     for r in rows:
-        value, truth = values_of(r)
+        value, truth = r["value"], r["truth"]  # {effect: fitted}, {effect: true}
         par = "; ".join(f"{value[e]:.4g} / {truth[e]:.4g}" for e in truth if e in value) if value and truth else "-"
         print(f"| {r['case']} | {r['verdict']} | {r['revealing_stage']} | {par} | {r['shrink_pct']:.1f} | "
               f"{r['kr_before']:.1f} -> {r['kr_after']:.1f} | {r['seconds']:.0f} |")
@@ -247,7 +237,7 @@ def print_tables(rows):
             floor += 1
             print(f"| {r['case']} | floor (none: no stage z > {SIGNIFICANCE_Z:g}) | - | - | - | - |")
             continue
-        value, truth = values_of(r)
+        value, truth = r["value"], r["truth"]  # {effect: fitted}, {effect: true}
         if r["true"] == "none":
             ok = r["verdict"] == "none"
             cells = [ok, None, None, None]

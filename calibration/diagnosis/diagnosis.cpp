@@ -455,22 +455,21 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     v.heldoutShrinkPct = p.heldoutShrinkPct;
     v.supportKrAfter = p.supportKrAfter;
     rep.location.explainedAt = whereItActs(*libraryCandidate(p.first().name()), s) + "; and " + whereItActs(*libraryCandidate(p.also.front().name()), s);
-    const double tol = 100.0 * o.significanceZ / std::max(p.heldoutBefore, 1e-9);
-    for (const CandidateResult& q : rep.pairs)
-      if (&q != &p && q.beatsSingle && std::abs(q.heldoutShrinkPct - p.heldoutShrinkPct) <= tol) v.equallyLikely.push_back(q.name());
-    // Pairs that explain the data equally: a stage one changes and the other does not.
+    // Pairs that explain the data equally, and a stage one changes and the other does not.
     auto changes = [&](const CandidateResult& c, Stage st) {
       const Candidate* a = libraryCandidate(c.first().name());
       const Candidate* b = libraryCandidate(c.also.front().name());
       return (a && a->affects(st)) || (b && b->affects(st));
     };
-    for (const std::string& name : v.equallyLikely)
-      for (const CandidateResult& q : rep.pairs)
-        if (q.name() == name && !v.discriminatingMeasurement)
-          for (Stage st : {Stage::Dynamic, Stage::Impact, Stage::Static})
-            if (changes(p, st) != changes(q, st) && !v.discriminatingMeasurement)
-              v.discriminatingMeasurement = std::string("the ") + toString(st) + " test: " + (changes(p, st) ? p.name() : q.name()) +
-                                            " changes it, " + (changes(p, st) ? q.name() : p.name()) + " does not";
+    const double tol = 100.0 * o.significanceZ / std::max(p.heldoutBefore, 1e-9);
+    for (const CandidateResult& q : rep.pairs) {
+      if (&q == &p || !q.beatsSingle || std::abs(q.heldoutShrinkPct - p.heldoutShrinkPct) > tol) continue;
+      v.equallyLikely.push_back(q.name());
+      for (Stage st : {Stage::Dynamic, Stage::Impact, Stage::Static})
+        if (changes(p, st) != changes(q, st) && !v.discriminatingMeasurement)
+          v.discriminatingMeasurement = std::string("the ") + toString(st) + " test: " + (changes(p, st) ? p.name() : q.name()) +
+                                        " changes it, " + (changes(p, st) ? q.name() : p.name()) + " does not";
+    }
     if (!v.equallyLikely.empty() && !v.discriminatingMeasurement)
       v.discriminatingMeasurement = "none of the stages tells them apart: a sensor at the location where their mode-shape changes differ";
     const CandidateResult& single = *best;
