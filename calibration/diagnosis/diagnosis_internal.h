@@ -157,10 +157,11 @@ inline double effectFromX(double x, const Candidate& c) {
 // combination of `starts` and `effectStarts` (one weight set; the best chi-square wins).
 FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layout& l, const std::vector<Applied>& fixed,
                      const std::vector<ident::SubstructureParameters>& starts, const std::vector<std::vector<double>>& effectStarts);
-// The fit-band gap of records `recs` against the baseline's floors.
+// The fit-band gap of records `recs` against their noise and the baseline's discretisation.
 GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::vector<Applied>& fx, const ident::SubstructureParameters& p);
-// The gap map over every record, channel and band, 0 to Nyquist; `floors`: cells whose
-// noise floors to use (the baseline's), null: the model's own plus its discretisation.
+// The gap map over every record, channel and band, 0 to Nyquist. Each cell's floor is the
+// model's residual noise plus a discretisation part: from `floors` (the baseline's cells)
+// when given, else the model's own change on the finer mesh.
 std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
                             double bandWidth, double zSig, double minExcess, const std::vector<MapCell>* floors = nullptr);
 

@@ -55,8 +55,8 @@ class DynamicFit {
     }
   }
 
-  // Weights 1 / sqrt(S_rr S_ff / n_eff) per channel and line, from the model at x: the
-  // noise floor of each term, so that the cost is a chi-square. Fits from several starts
+  // Weights 1 / sqrt(residualNoise) per channel and line, from the model at x: the noise
+  // floor of each term, so that the cost is a chi-square. Fits from several starts
   // share one set (their costs compare only then).
   void setWeightsAt(const std::vector<double>& x0) {
     {
@@ -208,8 +208,7 @@ GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::ve
   return g;
 }
 
-// The gap map over every record, channel and band, 0 to Nyquist.
-// `floors`: cells whose noise floors to use (the baseline's), null: the model's own.
+// The gap map (diagnosis_internal.h).
 std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, const ident::SubstructureParameters& p,
                             double bandWidth, double zSig, double minExcess, const std::vector<MapCell>* floors) {
   std::shared_ptr<ident::ReducedSubstructure> keep;
