@@ -55,9 +55,12 @@ struct Dynamic {
       s.rig = applyToRig(s.rig, *a.effect, a.value, *session);
       s.channels = applyToChannels(s.channels, *a.effect, a.value);
     }
+    // The mesh keeps the session's stations: a moved sensor reads the beam between nodes
+    // (FrameModel::selector) rather than moving a node, so its offset changes the response
+    // smoothly and never puts a node next to a sensor mass's.
     const SubstructureSpec& ss = s.identification->substructure;
-    return std::make_shared<ident::ReducedSubstructure>(buildSessionModel(s), ss.leg, ss.interfaceHeight,
-                                                        acq::internalOutputs(s, plan));
+    return std::make_shared<ident::ReducedSubstructure>(buildFrameModel(s.rig, modelStations(*session)), ss.leg,
+                                                        ss.interfaceHeight, acq::internalOutputs(s, plan));
   }
 
   DynamicPrediction prediction(const std::vector<Applied>& fx, const ident::SubstructureParameters& p,

@@ -48,6 +48,18 @@ Matrix6d localGeometricStiffness(double P, double L) {
   return k * (P / (30.0 * L));
 }
 
+Eigen::Matrix<double, 3, 6> localShapeFunctions(double xi, double L) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  // Hermite cubics for (w1, theta1, w2, theta2) and their derivatives in xi.
+  const double n1 = 1 - 3 * x2 + 2 * x3, n2 = L * (xi - 2 * x2 + x3), n3 = 3 * x2 - 2 * x3, n4 = L * (x3 - x2);
+  const double d1 = (6 * x2 - 6 * xi) / L, d2 = 1 - 4 * xi + 3 * x2, d3 = (6 * xi - 6 * x2) / L, d4 = 3 * x2 - 2 * xi;
+  Eigen::Matrix<double, 3, 6> n;
+  n << 1 - xi, 0, 0, xi, 0, 0,  //
+      0, n1, n2, 0, n3, n4,     //
+      0, d1, d2, 0, d3, d4;
+  return n;
+}
+
 Matrix6d rotationToLocal(double phi) {
   const double c = std::cos(phi), s = std::sin(phi);
   Matrix6d t = Matrix6d::Zero();

@@ -22,6 +22,13 @@ Matrix6d localTransverseMass(double m, double L);
 // P/(30L) [0 ...; 0 36 3L 0 -36 3L; 0 3L 4L^2 0 -3L -L^2; ...]. Compression N is P = -N.
 Matrix6d localGeometricStiffness(double P, double L);
 
+// Displacement (u along the axis, w across it, theta) at xi = x / L in [0, 1] of the element,
+// as the element's own interpolation gives it from its six local DOFs: linear in u, the
+// cubic Hermite polynomials in w and their slope in theta (thesis section 2.1). A beam
+// loaded only at its nodes deflects exactly this way, so a point between nodes reads what a
+// node there would read in a static field.
+Eigen::Matrix<double, 3, 6> localShapeFunctions(double xi, double L);
+
 // Rotation from local to global axes for an element whose axis makes angle `phi`
 // (rad, counter-clockwise from global x): K_global = T^T K_local T.
 Matrix6d rotationToLocal(double phi);

@@ -347,7 +347,33 @@ Eigen::RowVectorXd FrameModel::selector(int node, Component c) const {
   return r;
 }
 
-Eigen::RowVectorXd FrameModel::selector(const Location& loc, Component c) const { return selector(nodeAt(loc), c); }
+Eigen::RowVectorXd FrameModel::selector(const Location& loc, Component c) const {
+  if (loc.isHull()) return selector(hullNode_, c);
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].leg == loc.leg && std::abs(nodes_[i].height - loc.height) < kStationTol) return selector(static_cast<int>(i), c);
+  // Between two nodes: the element's own interpolation, so that a sensor can sit anywhere
+  // on a leg without a node of its own (a node would change the mesh, and a node a hair's
+  // breadth from another one a tiny, ill-conditioned element).
+  for (const FrameElement& e : elements_) {
+    const FrameNode &a = nodes_[e.node1], &b = nodes_[e.node2];
+    if (e.leg != loc.leg || a.leg != loc.leg || b.leg != loc.leg) continue;
+    const double lo = std::min(a.height, b.height), hi = std::max(a.height, b.height);
+    if (loc.height < lo || loc.height > hi) continue;
+    double phi = 0.0;
+    const double L = elementGeometry(*this, e, &phi);
+    const Matrix6d t = rotationToLocal(phi);
+    // Global (u, v, theta) of the point from the element's six global DOFs.
+    const Eigen::Matrix<double, 3, 6> n = t.topLeftCorner<3, 3>().transpose() *
+                                          localShapeFunctions((loc.height - a.height) / (b.height - a.height), L) * t;
+    Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(dofCount());
+    for (int k = 0; k < 3; ++k) {
+      r += n(static_cast<int>(c), k) * selector(e.node1, static_cast<Component>(k));
+      r += n(static_cast<int>(c), 3 + k) * selector(e.node2, static_cast<Component>(k));
+    }
+    return r;
+  }
+  return selector(nodeAt(loc), c);  // throws, naming the location
+}
 
 std::string FrameModel::dofLabel(int dof) const { return dofLabels_.at(static_cast<size_t>(dof)); }
 

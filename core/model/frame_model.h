@@ -71,7 +71,8 @@ class FrameModel {
 
   // Node at a location (a mesh station); throws InputError naming `field` otherwise.
   int nodeAt(const Location& loc, const std::string& field = "location") const;
-  // Row vector r with component = r * q for the model DOFs q.
+  // Row vector r with component = r * q for the model DOFs q. A leg location between
+  // nodes reads the element's interpolation (localShapeFunctions); the hull, a node.
   Eigen::RowVectorXd selector(const Location& loc, Component c) const;
   Eigen::RowVectorXd selector(int node, Component c) const;
   // Human-readable description of a DOF ("leg FW h=0.143 m u").

@@ -218,6 +218,35 @@ TEST(DiagnoseCli, HullJointAndAHeavierHullAreFoundAsAPairFromTheStaticAndImpactS
   fs::remove_all(dir);
 }
 
+// A sensor 10 mm above where session.json puts it, on a rig whose sensor blocks are
+// modelled as lumped masses at the nominal heights. The moved sensor must read the beam
+// between nodes: as a node of its own it sat a hair from the mass's node while the fit
+// stepped the offset from zero, and the hair-long element corrupted the substructure's
+// modes ("not evaluated, non-physical at every start"; a skew pair was named instead).
+TEST(DiagnoseCli, AMovedSensorIsFoundBesideTheModelledSensorMasses) {
+  const fs::path dir = test::processTempDir("diagnose-sp");
+  const std::string blocks = R"([{"at": {"leg": 0, "height": 0.46}, "mass": 0.012}, {"at": {"leg": 0, "height": 0.286}, "mass": 0.012},
+                                 {"at": {"leg": 0, "height": 0.143}, "mass": 0.012}])";
+  const fs::path session = vlabSession(dir, R"({"sensor_mass": {"masses": )" + blocks +
+                                                R"(}, "sensor_position": {"channel": "CH5", "offset": 0.01}})", 1, 1);
+  json s = json::parse(std::ifstream(session / "session.json"));
+  for (json b : json::parse(blocks)) {
+    b["label"] = "sensor block";
+    s["rig"]["lumped_masses"].push_back(b);
+  }
+  std::ofstream(session / "session.json") << s.dump(1);
+  const json d = diagnose(session.string() + " --folds 4 --effects sensor_position,channel_skew");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "sensor_position(CH5)") << v["sentence"];
+  EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
+  for (const json& c : d["candidates"])
+    if (c["effect"] == "sensor_position" && c["channel"] == "CH5")
+      EXPECT_NEAR(c["parameters"]["offset"].get<double>(), 0.01, 0.0025);  // 11.7 +- 0.8 mm measured
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  for (const json& w : d["warnings"]) EXPECT_EQ(w.get<std::string>().find("not evaluated"), std::string::npos) << w;
+  fs::remove_all(dir);
+}
+
 // The null case: no effect in the truth. Every stage, the hammer test's damping ratios
 // included, must be at its noise floor.
 TEST(DiagnoseCli, CleanSessionGivesNone) {
