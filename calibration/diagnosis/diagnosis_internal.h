@@ -217,6 +217,15 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
 // each with the other held at its latest value, until neither moves (at most 6 rounds).
 std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
                                   const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed);
+// How much wider than the measurement's own error the prediction of `heldOut` is, when the
+// effects were fitted (at `values`) to the other measurements of the stages in `on`:
+// sqrt(1 + g^T (J^T J)^-1 g), with J and g the normalised residuals' slopes in the effects'
+// unit coordinates (numerical). Dividing the held-out residual by it gives the externally
+// studentised residual of leave-one-out regression: a measurement the others cannot pin the
+// effect for is not counted as refuting it. Infinity when the others do not see the effects.
+double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                           const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
+                           const std::vector<Applied>& fixed);
 std::string fmt(double v);
 
 // ---------------------------------------------------------------------------------------

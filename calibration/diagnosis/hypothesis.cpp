@@ -265,10 +265,16 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
       for (Stage st : rigFitStages) held[st] = residualsOf(st, withDynamic, sd);
       for (const Measurement& m : informative) {
         std::vector<Applied> fx = dynApplied;
-        for (const Applied& a : appliedOf(rigFx, fitRigEffects(s, rigFx, rigFitStages, sd, m, dynApplied))) fx.push_back(a);
+        const std::vector<double> loo = fitRigEffects(s, rigFx, rigFitStages, sd, m, dynApplied);
+        for (const Applied& a : appliedOf(rigFx, loo)) fx.push_back(a);
         const StageResiduals pred = residualsOf(m.stage, rigWith(s, fx), sd);
+        // Studentised: the prediction carries the others' uncertainty about the effects
+        // (a mode that alone pins a sensor mass is no check of it when the rest barely move).
+        const double wider = predictionInflation(s, rigFx, loo, rigFitStages, sd, m, dynApplied);
         StageResiduals& h = held[m.stage];
-        h.r[m.index] = pred.r[m.index], h.practical[m.index] = pred.practical[m.index], h.details[m.index] = pred.details[m.index];
+        h.r[m.index] = pred.r[m.index] / wider, h.practical[m.index] = pred.practical[m.index] / wider;
+        h.details[m.index] = pred.details[m.index] + (std::isfinite(wider) ? " [held out: predicted from the others to +-" + fmt(wider) + " times its own error]"
+                                                                            : " [held out: the others do not determine the effect]");
       }
       for (Stage st : rigFitStages) {
         const StageGap g = stageFrom(st, held[st], o.significanceZ);

@@ -4,6 +4,8 @@
 #include <optional>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "calibration/diagnosis/diagnosis_internal.h"
 #include "calibration/model/model_forward.h"
 #include "calibration/model/session_calibration.h"
@@ -203,6 +205,60 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
     if (cs.size() < 2 || !moved) break;
   }
   return v;
+}
+
+double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                           const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
+                           const std::vector<Applied>& fixed) {
+  // Residuals of every measurement of `on` (the held-out one last) at the effects' unit
+  // coordinates x.
+  auto residualsAt = [&](const std::vector<double>& x) {
+    std::vector<Applied> fx = fixed;
+    for (size_t i = 0; i < cs.size(); ++i) fx.push_back({cs[i], effectFromX(x[i], *cs[i])});
+    const RigSpec rig = rigWith(s, fx);
+    std::vector<double> out;
+    double held = 0.0;
+    for (Stage st : on) {
+      const StageResiduals res = residualsOf(st, rig, d);
+      for (size_t i = 0; i < res.r.size(); ++i)
+        (st == heldOut.stage && i == heldOut.index ? held : out.emplace_back()) = res.r[i];
+    }
+    out.push_back(held);
+    return Eigen::Map<const Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size())).eval();
+  };
+  const size_t n = cs.size();
+  std::vector<double> x0(n);
+  for (size_t i = 0; i < n; ++i) x0[i] = effectToX(values[i], *cs[i]);
+  Eigen::MatrixXd slopes;
+  try {
+    for (size_t i = 0; i < n; ++i) {
+      // Central where the range allows, one-sided at a bound.
+      constexpr double h = 1e-4;
+      std::vector<double> lo = x0, hi = x0;
+      lo[i] = std::max(0.0, x0[i] - h), hi[i] = std::min(1.0, x0[i] + h);
+      const Eigen::VectorXd col = (residualsAt(hi) - residualsAt(lo)) / (hi[i] - lo[i]);
+      if (slopes.size() == 0) slopes.resize(col.size(), static_cast<Eigen::Index>(n));
+      slopes.col(static_cast<Eigen::Index>(i)) = col;
+    }
+  } catch (const std::exception&) {
+    return 1.0;  // a step the model refuses: leave the residual as it is
+  }
+  const Eigen::Index others = slopes.rows() - 1;
+  const Eigen::MatrixXd J = slopes.topRows(others);
+  const Eigen::VectorXd g = slopes.row(others).transpose();
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  // Directions the other measurements do not see (a pivot far below a tiny singular value)
+  // leave the prediction free along them.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(JtJ);
+  double v = 0.0;
+  const double top = es.eigenvalues().maxCoeff();
+  for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
+    const double gk = g.dot(es.eigenvectors().col(k));
+    if (gk == 0.0) continue;
+    if (!(es.eigenvalues()[k] > 1e-12 * std::max(top, 1e-300))) return std::numeric_limits<double>::infinity();
+    v += gk * gk / es.eigenvalues()[k];
+  }
+  return std::sqrt(1.0 + v);
 }
 
 std::vector<Measurement> informativeMeasurements(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d) {

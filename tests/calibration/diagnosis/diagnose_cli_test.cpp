@@ -218,6 +218,23 @@ TEST(DiagnoseCli, HullJointAndAHeavierHullAreFoundAsAPairFromTheStaticAndImpactS
   fs::remove_all(dir);
 }
 
+// Sensor blocks of 12 g that session.json omits: the hammer test's second mode (251.5 Hz
+// against the model's 284) pins the mass, and the shaker records, with the mass held there,
+// then fit the fixity. The impact stage's check leaves each measurement out: the second
+// mode, predicted from the sway mode and the damping ratios, which barely move with the
+// mass, is uncertain by far more than its own 0.6 mHz, and counts as such (studentised);
+// counted raw it had kept the stage "open" at z 2.5e7 with the right mass.
+TEST(DiagnoseCli, SensorMassIsPinnedByTheSecondModeAndClosesEveryStage) {
+  const fs::path dir = test::processTempDir("diagnose-sm");
+  const json d = diagnose(vlabSession(dir, R"({"sensor_mass": {"masses": [{"at": {"leg": 0, "height": 0.46}, "mass": 0.012},
+      {"at": {"leg": 0, "height": 0.286}, "mass": 0.012}, {"at": {"leg": 0, "height": 0.143}, "mass": 0.012}]}})", 1, 1).string() +
+                          " --folds 4 --effects sensor_mass");
+  expectFound(d, "sensor_mass", "mass", 0.012);  // 12.00 g measured
+  EXPECT_TRUE(candidate(d, "sensor_mass")["open_after"].empty()) << candidate(d, "sensor_mass")["open_after"].dump();
+  EXPECT_NEAR(d["verdict"]["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);  // 563.3
+  fs::remove_all(dir);
+}
+
 // A sensor 10 mm above where session.json puts it, on a rig whose sensor blocks are
 // modelled as lumped masses at the nominal heights. The moved sensor must read the beam
 // between nodes: as a node of its own it sat a hair from the mass's node while the fit
