@@ -161,6 +161,17 @@ bool ranksBefore(const CandidateResult& a, const CandidateResult& b) {
   return a.bic - a.bicBaseline < b.bic - b.bicBaseline;
 }
 
+// Of two evaluations of one hypothesis (its effects fitted freely to the shaker records, or
+// the rig changes first to the static and impact tests), the one that explains more: the
+// significant one, then the one that leaves fewer stages open (a free fit that trades a
+// sensor mass against support_kr can shrink every stage by a large ratio and still leave one
+// far from its floor), then by rank.
+bool explainsBetter(const CandidateResult& a, const CandidateResult& b) {
+  if (a.significant != b.significant) return a.significant;
+  if (a.openAfter.size() != b.openAfter.size()) return a.openAfter.size() < b.openAfter.size();
+  return ranksBefore(a, b);
+}
+
 }  // namespace
 
 std::vector<std::string> DiagnosisReport::allWarnings() const {
@@ -348,7 +359,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   // A rig change that both the shaker records and two or more static/impact measurements
   // see is also tried the other way round: fitted to those tests, with the shaker records
   // fitting only support_kr and the damping (one mode in the band lets a sensor mass or a
-  // support joint trade against support_kr). The better ranked of the two is kept.
+  // support joint trade against support_kr). The one that explains more is kept.
   std::vector<char> bothWays(lib.candidates.size(), 0);
   for (size_t i = 0; i < lib.candidates.size(); ++i)
     if (canFitRigStagesFirst(base, lib.candidates[i])) bothWays[i] = 1, steps.addToTotal(K + 1);
@@ -358,7 +369,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     rep.candidates[i] = evaluateHypothesis(base, {&lib.candidates[i]});
     if (bothWays[i]) {
       CandidateResult turned = evaluateHypothesis(base, {&lib.candidates[i]}, nullptr, true);
-      if (ranksBefore(turned, rep.candidates[i])) rep.candidates[i] = std::move(turned);
+      if (explainsBetter(turned, rep.candidates[i])) rep.candidates[i] = std::move(turned);
     }
     steps.done(lib.candidates[i].name() + ": done");
   });
@@ -383,9 +394,13 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   const CandidateResult* best = anchors.empty() ? nullptr : anchors.front();
   const bool baselineGap = std::any_of(rep.stages.begin(), rep.stages.end(), [](const StageGap& g) { return g.significant; });
   if (baselineGap && best && !best->openAfter.empty()) {
+    // A pair with a rig change that a single could fit to the static and impact tests first
+    // is evaluated both ways too, keeping the one that explains more: the free shaker fit of a sensor
+    // mass and a channel's skew traded the mass against support_kr as the single's did.
     struct PairJob {
       const Candidate *first, *second;
       AnchorStart start;
+      bool bothWays = false;
     };
     std::vector<PairJob> pairJobs;
     long more = 0;
@@ -405,15 +420,22 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
       };
       for (const Candidate& c : lib.candidates) {
         if (&c == first || !changesOpenStage(c) || (!haveDynamic && !c.channel.empty()) || tried(&c)) continue;
-        pairJobs.push_back({first, &c, {first, a->value, a->supportKrAfter}});
-        more += ((c.affects(Stage::Dynamic) || first->affects(Stage::Dynamic)) && haveDynamic) ? K + 1 : 1;
+        const bool bothWays = canFitRigStagesFirst(base, *first) || canFitRigStagesFirst(base, c);
+        pairJobs.push_back({first, &c, {first, a->value, a->supportKrAfter}, bothWays});
+        const long each = ((c.affects(Stage::Dynamic) || first->affects(Stage::Dynamic)) && haveDynamic) ? K + 1 : 1;
+        more += bothWays ? 2 * each : each;
       }
     }
     steps.addToTotal(more);
     rep.pairs.resize(pairJobs.size());
     parallelFor(pairJobs.size(), jobs, [&](size_t i) {
       steps.checkCancel();
-      rep.pairs[i] = evaluateHypothesis(base, {pairJobs[i].first, pairJobs[i].second}, &pairJobs[i].start);
+      const PairJob& j = pairJobs[i];
+      rep.pairs[i] = evaluateHypothesis(base, {j.first, j.second}, &j.start);
+      if (j.bothWays) {
+        CandidateResult turned = evaluateHypothesis(base, {j.first, j.second}, &j.start, true);
+        if (explainsBetter(turned, rep.pairs[i])) rep.pairs[i] = std::move(turned);
+      }
       steps.done(rep.pairs[i].name() + ": done");
     });
     // A pair is named only when it explains significantly more than the best single

@@ -260,10 +260,11 @@ struct AnchorStart {
 };
 
 // The hypothesis "the session's model plus the effects `cs`" (one or two), evaluated.
-// `rigStagesFirst`: the effects are fitted to the static and impact tests only (checked by
-// leaving one measurement out) and the shaker records fit support_kr and the damping with
-// them held there (checked on the held-out records): for a rig change that the one mode in
-// the shaker band would trade against support_kr.
+// `rigStagesFirst`: the rig changes that canFitRigStagesFirst allows are fitted to the
+// static and impact tests only (checked by leaving one measurement out) and the shaker
+// records fit support_kr, the damping and the other effect of a pair with them held there
+// (checked on the held-out records): for a rig change that the one mode in the shaker band
+// would trade against support_kr.
 CandidateResult evaluateHypothesis(const Baseline& b, const std::vector<const Candidate*>& cs, const AnchorStart* anchor = nullptr,
                                    bool rigStagesFirst = false);
 // A rig change the shaker records see whose static/impact tests have two or more

@@ -122,11 +122,13 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
   }
   // The effects the shaker records see are fitted to them; the others to the static and
   // impact tests, with the first ones held at their fitted values. `rigStagesFirst` turns
-  // this round: every effect is fitted to the static and impact tests, and the shaker
-  // records then fit the session's unknowns alone with the effects held there, so that
-  // they check the effect instead of trading it against support_kr.
+  // this round for the rig changes those tests can fit (canFitRigStagesFirst): they are
+  // fitted to the static and impact tests, and the shaker records then fit the session's
+  // unknowns, and any effect only they see (a channel's), with them held there, so that
+  // they check the rig change instead of trading it against support_kr.
   std::vector<const Candidate*> dynFx, rigFx;
-  for (const Candidate* c : cs) (c->affects(Stage::Dynamic) && b.haveDynamic && !rigStagesFirst ? dynFx : rigFx).push_back(c);
+  for (const Candidate* c : cs)
+    (c->affects(Stage::Dynamic) && b.haveDynamic && !(rigStagesFirst && canFitRigStagesFirst(b, *c)) ? dynFx : rigFx).push_back(c);
   const bool shakerStage = b.haveDynamic && std::any_of(cs.begin(), cs.end(), [](const Candidate* c) { return c->affects(Stage::Dynamic); });
   // The stages the rig-side effects are fitted to.
   const std::vector<Stage> rigFitStages = rigFx.empty() ? std::vector<Stage>{} : rigStagesOf(rigFx, sd);
@@ -226,9 +228,11 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
     const double n = static_cast<double>(all.residuals);
     cr.bic = n * std::log(all.chi2 / n) + l.size() * std::log(n);
     cr.bicBaseline = n * std::log(b.all.chi2 / n) + Layout{}.size() * std::log(n);
-    cr.fittedOn.push_back(rigStagesFirst ? "dynamic (support_kr and damping only)" : "dynamic");
+    std::string shakerFitted;
+    for (const Candidate* c : dynFx) shakerFitted += ", " + c->name();
+    cr.fittedOn.push_back(rigStagesFirst ? "dynamic (support_kr and damping" + shakerFitted + ")" : "dynamic");
     cr.checkedOn.push_back("dynamic (" + std::to_string(K) + "-fold held-out records" +
-                           (rigStagesFirst ? ", the effect held at its static/impact fit)" : ")"));
+                           (rigStagesFirst ? ", " + rigFx.front()->name() + " held at its static/impact fit)" : ")"));
     cr.stageZBefore["dynamic"] = b.stage(Stage::Dynamic).z;
     cr.stageZAfter["dynamic"] = held.medianZ();
     openAt["dynamic"] = held.medianZ() > o.significanceZ && held.gap() - held.noiseFloor() >= o.minDynamicExcess;

@@ -200,6 +200,27 @@ TEST(DiagnoseCli, HullJointAndAChannelSkewTogetherAreFoundAsAPair) {
   fs::remove_all(dir);
 }
 
+// A support joint, which the sway test and the shaker records both see, and CH5 skewed by
+// 130 us. Fitted freely together on the shaker records, the joint traded against
+// support_kr and reopened the static stage; fitted to the static and impact tests first and
+// held there while the records fit the fixity, the damping and the delay, the pair closes
+// every stage.
+TEST(DiagnoseCli, SupportJointAndAChannelSkewAreFoundAsAPairWithTheJointFittedToTheRigTests) {
+  const fs::path dir = test::processTempDir("diagnose-sjpair");
+  const json d = diagnose(vlabSession(dir, R"({"leg_support_joint": {"kr": 1e4}, "channel_skew": {"channel": "CH5", "delay": 1.3e-4}})", 1, 1).string() +
+                          " --folds 2 --effects leg_support_joint,channel_skew");
+  const json& v = d["verdict"];
+  ASSERT_EQ(v["effect"], "leg_support_joint+channel_skew(CH5)") << v["sentence"];
+  const json& p = pairResult(d, "leg_support_joint+channel_skew(CH5)");
+  EXPECT_TRUE(p["beats_single"].get<bool>());
+  EXPECT_TRUE(p["open_after"].empty()) << p["open_after"].dump();
+  EXPECT_NE(p["fitted_on"][0].get<std::string>().find("support_kr and damping, channel_skew(CH5)"), std::string::npos) << p["fitted_on"].dump();
+  EXPECT_NEAR(p["parameters"]["leg_support_joint.kr"].get<double>(), 1e4, 0.25e4);           // 9,912 measured
+  EXPECT_NEAR(p["parameters"]["channel_skew(CH5).delay"].get<double>(), 1.3e-4, 0.25 * 1.3e-4);  // 1.275e-4
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);   // 545.7
+  fs::remove_all(dir);
+}
+
 // Two effects only the static and impact tests see: the joint and a hull 5% heavier. The
 // joint alone leaves the sway mode 1.3% off; the pair is fitted by alternating 1-D fits
 // and checked by predicting each measurement from a fit to the others.
