@@ -53,7 +53,11 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
   const StageGap* strongest = nullptr;
   for (const StageGap& g : stages)
     if (g.significant && (!strongest || g.z > strongest->z)) strongest = &g;
-  if (!top || (strongest && strongest->stage != "dynamic")) {
+  // The fixity stage is the shaker records' own: a fit that absorbed the effect in
+  // support_kr leaves its residual at the floor in band, and the map's significant cells
+  // (beyond the band, say) are then where it shows.
+  const bool shakerStrongest = !strongest || strongest->stage == "dynamic" || strongest->stage == "fixity";
+  if (!top || !shakerStrongest) {
     if (strongest) loc.stage = strongest->stage;
     // The shaker records disagree when their residual does or when the fixity they give is
     // far from the spring test's: both stages are the instrumented substructure's.
@@ -96,6 +100,7 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
   else r << hMin << "-" << hMax << " m (";
   r << joined(loc.channels);
   r << "), " << lo << "-" << hi << " Hz";
+  if (strongest && strongest->stage == "fixity") r << "; the support fixity the shaker records give is far from the spring test's";
   loc.region = r.str();
   return loc;
 }

@@ -256,6 +256,23 @@ TEST(DiagnoseCli, SensorMassIsPinnedByTheSecondModeAndClosesEveryStage) {
   fs::remove_all(dir);
 }
 
+// CH5's sensor 10 mm above where session.json puts it (seed 2). The baseline fit absorbs
+// it in support_kr: its in-band residual sits at the floor and the fixity stage is the
+// strongest. The map's significant cells, all on CH5 above the band, still locate it.
+TEST(DiagnoseCli, AMovedSensorIsLocatedOnItsChannelWhenTheFixityStageIsTheStrongest) {
+  const fs::path dir = test::processTempDir("diagnose-sp2");
+  const json d = diagnose(vlabSession(dir, R"({"sensor_position": {"channel": "CH5", "offset": 0.01}})", 2, 2).string() +
+                          " --folds 4 --effects sensor_position");
+  const json& st = d["baseline"]["stages"];
+  EXPECT_FALSE(st["dynamic"]["significant"].get<bool>());
+  EXPECT_TRUE(st["fixity"]["significant"].get<bool>());
+  const json& loc = d["baseline"]["location"];
+  EXPECT_EQ(loc["stage"], "dynamic") << loc.dump();
+  EXPECT_EQ(loc["channels"], json::array({"CH5"})) << loc.dump();
+  EXPECT_EQ(d["verdict"]["effect"], "sensor_position(CH5)") << d["verdict"]["sentence"];
+  fs::remove_all(dir);
+}
+
 // A sensor 10 mm above where session.json puts it, on a rig whose sensor blocks are
 // modelled as lumped masses at the nominal heights. The moved sensor must read the beam
 // between nodes: as a node of its own it sat a hair from the mass's node while the fit
