@@ -474,6 +474,24 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   if (!anyGap) {
     v.effect = "none";
     v.sentence = "No gap: every stage agrees with the model within its noise floor.";
+    const GapLocation& at = rep.location;
+    if (at.stage == "dynamic" && !at.channels.empty()) {
+      // The stages weigh the fit band only; the map also covers the rest up to Nyquist, where
+      // a sensor's position shows (CH5 10 mm off: cells at 48 times their floor) but also
+      // aliased modes the model does not carry (2-6 times in clean cases). Say so rather
+      // than report agreement.
+      double worst = 0.0, lo = 1e300, hi = 0.0;
+      for (const MapCell& m : rep.map)
+        if (m.significant && std::find(at.channels.begin(), at.channels.end(), m.channel) != at.channels.end()) {
+          lo = std::min(lo, m.loHz), hi = std::max(hi, m.hiHz);
+          if (m.noiseFloor > 0.0) worst = std::max(worst, m.gap / m.noiseFloor);
+        }
+      const bool outside = lo >= dyn.hi || hi <= dyn.lo;
+      v.sentence = "No stage disagrees with the model beyond its noise floor, so no effect is claimed. The gap map does, on " +
+                   joined(at.channels) + " in cells between " + fmt(lo) + " and " + fmt(hi) + " Hz (up to " + fmt(worst) + " times the floor)" +
+                   (outside ? ", outside the " + fmt(dyn.lo) + "-" + fmt(dyn.hi) + " Hz band the stages weigh" : "") +
+                   ": a model error there, or modes the model does not carry, that the fits do not test.";
+    }
     return rep;
   }
   if (!rep.pairs.empty() && rep.pairs.front().beatsSingle) {

@@ -273,6 +273,22 @@ TEST(DiagnoseCli, AMovedSensorIsLocatedOnItsChannelWhenTheFixityStageIsTheStrong
   fs::remove_all(dir);
 }
 
+// The same sensor 10 mm off with seed 1: every stage stays at its floor (the baseline
+// takes it into support_kr within the spring test's uncertainty), so no effect is claimed;
+// but the map's CH5 cells above the band stand at up to 47 times their floor, and the
+// verdict must say so instead of reporting agreement.
+TEST(DiagnoseCli, ANoneVerdictSaysWhereTheMapStillDisagreesBeyondTheBand) {
+  const fs::path dir = test::processTempDir("diagnose-sp1");
+  const json d = diagnose(vlabSession(dir, R"({"sensor_position": {"channel": "CH5", "offset": 0.01}})", 1, 1).string() +
+                          " --folds 4 --effects sensor_position");
+  const json& v = d["verdict"];
+  EXPECT_EQ(v["effect"], "none") << v["sentence"];
+  const std::string said = v["sentence"].get<std::string>();
+  EXPECT_NE(said.find("The gap map does, on CH5"), std::string::npos) << said;
+  EXPECT_NE(said.find("outside the 200-500 Hz band"), std::string::npos) << said;
+  fs::remove_all(dir);
+}
+
 // A sensor 10 mm above where session.json puts it, on a rig whose sensor blocks are
 // modelled as lumped masses at the nominal heights. The moved sensor must read the beam
 // between nodes: as a node of its own it sat a hair from the mass's node while the fit
