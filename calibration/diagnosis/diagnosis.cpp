@@ -446,10 +446,12 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     // A pair is named only when it explains significantly more than the best single
     // candidate, by the tests a single effect must pass against the baseline, applied to
     // what that candidate left: the held-out total lower by more than the significance
-    // level, and at least minShrinkPct of the remaining shrink gained; and it must leave no
-    // stage open that the single closed (a second parameter that buys one stage's peaks
-    // with another's held-out data is no second effect).
-    const double left = 100.0 - best->heldoutShrinkPct;
+    // level and by at least minShrinkPct of that total; and it must leave no stage open
+    // that the single closed (a second parameter that buys one stage's peaks with another's
+    // held-out data is no second effect). The gain is taken on the total z, not on the
+    // shrink percentage: a stage's ratio saturates (an impact z of 2.6e8 brought to 856 by
+    // a hull joint and to 7 by the hull joint with the heavier hull both read 100%), and a
+    // near-rigid second joint had gained more of the last 0.12% than the true pair.
     auto closedStaysClosed = [&](const CandidateResult& p) {
       return std::all_of(p.openAfter.begin(), p.openAfter.end(), [&](const std::string& st) {
         return std::find(best->openAfter.begin(), best->openAfter.end(), st) != best->openAfter.end();
@@ -457,9 +459,11 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     };
     for (CandidateResult& p : rep.pairs)
       p.beatsSingle = p.significant && p.heldoutGap < best->heldoutGap - o.significanceZ &&
-                      p.heldoutShrinkPct - best->heldoutShrinkPct >= 0.01 * o.minShrinkPct * left && closedStaysClosed(p);
+                      best->heldoutGap - p.heldoutGap >= 0.01 * o.minShrinkPct * best->heldoutGap && closedStaysClosed(p);
+    // Of the pairs that beat it, the one that leaves the least held out unexplained first.
     std::stable_sort(rep.pairs.begin(), rep.pairs.end(), [](const CandidateResult& a, const CandidateResult& b) {
       if (a.beatsSingle != b.beatsSingle) return a.beatsSingle;
+      if (a.beatsSingle) return a.heldoutGap < b.heldoutGap;
       return ranksBefore(a, b);
     });
   }
