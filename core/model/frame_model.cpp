@@ -333,10 +333,18 @@ Matrix6d elementMassGlobal(const FrameModel& m, const FrameElement& e) {
   return t.transpose() * mm * t;
 }
 
+namespace {
+// The node of a leg location, or -1 when the location lies between nodes.
+int legNodeAt(const std::vector<FrameNode>& nodes, const Location& loc) {
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].leg == loc.leg && std::abs(nodes[i].height - loc.height) < kStationTol) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
 int FrameModel::nodeAt(const Location& loc, const std::string& field) const {
   if (loc.isHull()) return hullNode_;
-  for (size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i].leg == loc.leg && std::abs(nodes_[i].height - loc.height) < kStationTol) return static_cast<int>(i);
+  if (const int n = legNodeAt(nodes_, loc); n >= 0) return n;
   throw InputError(field, "no model node at leg " + std::to_string(loc.leg) + " height " + fmt(loc.height) +
                               " m (add it to the model's stations)");
 }
@@ -349,8 +357,7 @@ Eigen::RowVectorXd FrameModel::selector(int node, Component c) const {
 
 Eigen::RowVectorXd FrameModel::selector(const Location& loc, Component c) const {
   if (loc.isHull()) return selector(hullNode_, c);
-  for (size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i].leg == loc.leg && std::abs(nodes_[i].height - loc.height) < kStationTol) return selector(static_cast<int>(i), c);
+  if (const int n = legNodeAt(nodes_, loc); n >= 0) return selector(n, c);
   // Between two nodes: the element's own interpolation, so that a sensor can sit anywhere
   // on a leg without a node of its own (a node would change the mesh, and a node a hair's
   // breadth from another one a tiny, ill-conditioned element).
