@@ -239,6 +239,12 @@ TEST(DiagnoseCli, HullJointAndAHeavierHullAreFoundAsAPairFromTheStaticAndImpactS
   fs::remove_all(dir);
 }
 
+// The virtual lab's sensor blocks at the three sensor heights, 12 g each, and CH5's sensor
+// 10 mm above where session.json puts it (effect blocks of the case files).
+const std::string kSensorBlocks12g = R"([{"at": {"leg": 0, "height": 0.46}, "mass": 0.012},
+    {"at": {"leg": 0, "height": 0.286}, "mass": 0.012}, {"at": {"leg": 0, "height": 0.143}, "mass": 0.012}])";
+const std::string kCh5Moved10mm = R"("sensor_position": {"channel": "CH5", "offset": 0.01})";
+
 // Sensor blocks of 12 g that session.json omits: the hammer test's second mode (251.5 Hz
 // against the model's 284) pins the mass, and the shaker records, with the mass held there,
 // then fit the fixity. The impact stage's check leaves each measurement out: the second
@@ -247,8 +253,7 @@ TEST(DiagnoseCli, HullJointAndAHeavierHullAreFoundAsAPairFromTheStaticAndImpactS
 // counted raw it had kept the stage "open" at z 2.5e7 with the right mass.
 TEST(DiagnoseCli, SensorMassIsPinnedByTheSecondModeAndClosesEveryStage) {
   const fs::path dir = test::processTempDir("diagnose-sm");
-  const json d = diagnose(vlabSession(dir, R"({"sensor_mass": {"masses": [{"at": {"leg": 0, "height": 0.46}, "mass": 0.012},
-      {"at": {"leg": 0, "height": 0.286}, "mass": 0.012}, {"at": {"leg": 0, "height": 0.143}, "mass": 0.012}]}})", 1, 1).string() +
+  const json d = diagnose(vlabSession(dir, R"({"sensor_mass": {"masses": )" + kSensorBlocks12g + "}}", 1, 1).string() +
                           " --folds 4 --effects sensor_mass");
   expectFound(d, "sensor_mass", "mass", 0.012);  // 12.00 g measured
   EXPECT_TRUE(candidate(d, "sensor_mass")["open_after"].empty()) << candidate(d, "sensor_mass")["open_after"].dump();
@@ -261,7 +266,7 @@ TEST(DiagnoseCli, SensorMassIsPinnedByTheSecondModeAndClosesEveryStage) {
 // strongest. The map's significant cells, all on CH5 above the band, still locate it.
 TEST(DiagnoseCli, AMovedSensorIsLocatedOnItsChannelWhenTheFixityStageIsTheStrongest) {
   const fs::path dir = test::processTempDir("diagnose-sp2");
-  const json d = diagnose(vlabSession(dir, R"({"sensor_position": {"channel": "CH5", "offset": 0.01}})", 2, 2).string() +
+  const json d = diagnose(vlabSession(dir, "{" + kCh5Moved10mm + "}", 2, 2).string() +
                           " --folds 4 --effects sensor_position");
   const json& st = d["baseline"]["stages"];
   EXPECT_FALSE(st["dynamic"]["significant"].get<bool>());
@@ -279,7 +284,7 @@ TEST(DiagnoseCli, AMovedSensorIsLocatedOnItsChannelWhenTheFixityStageIsTheStrong
 // verdict must say so instead of reporting agreement.
 TEST(DiagnoseCli, ANoneVerdictSaysWhereTheMapStillDisagreesBeyondTheBand) {
   const fs::path dir = test::processTempDir("diagnose-sp1");
-  const json d = diagnose(vlabSession(dir, R"({"sensor_position": {"channel": "CH5", "offset": 0.01}})", 1, 1).string() +
+  const json d = diagnose(vlabSession(dir, "{" + kCh5Moved10mm + "}", 1, 1).string() +
                           " --folds 4 --effects sensor_position");
   const json& v = d["verdict"];
   EXPECT_EQ(v["effect"], "none") << v["sentence"];
@@ -296,12 +301,9 @@ TEST(DiagnoseCli, ANoneVerdictSaysWhereTheMapStillDisagreesBeyondTheBand) {
 // modes ("not evaluated, non-physical at every start"; a skew pair was named instead).
 TEST(DiagnoseCli, AMovedSensorIsFoundBesideTheModelledSensorMasses) {
   const fs::path dir = test::processTempDir("diagnose-sp");
-  const std::string blocks = R"([{"at": {"leg": 0, "height": 0.46}, "mass": 0.012}, {"at": {"leg": 0, "height": 0.286}, "mass": 0.012},
-                                 {"at": {"leg": 0, "height": 0.143}, "mass": 0.012}])";
-  const fs::path session = vlabSession(dir, R"({"sensor_mass": {"masses": )" + blocks +
-                                                R"(}, "sensor_position": {"channel": "CH5", "offset": 0.01}})", 1, 1);
+  const fs::path session = vlabSession(dir, R"({"sensor_mass": {"masses": )" + kSensorBlocks12g + "}, " + kCh5Moved10mm + "}", 1, 1);
   json s = json::parse(std::ifstream(session / "session.json"));
-  for (json b : json::parse(blocks)) {
+  for (json b : json::parse(kSensorBlocks12g)) {
     b["label"] = "sensor block";
     s["rig"]["lumped_masses"].push_back(b);
   }
