@@ -2,6 +2,7 @@
 // substructure in each domain, on a synthetic record made by the complete model.
 //   BM_ReducedTransfer200to500     transfer functions on the 2458 lines of 200-500 Hz at 0.122 Hz
 //   BM_TimeDomainFitness           eq. 3.5 on 4096 samples (all 4096 lines, two 8192-point FFT passes per output)
+//   BM_TimeDomainFitnessNoiseWeighted  the same with the errors-in-variables weight
 //   BM_FrequencyDomainFitness      eq. 4.1 on 2458 lines (T S_aa T^H per line)
 #include <benchmark/benchmark.h>
 
@@ -82,6 +83,22 @@ void BM_TimeDomainFitness(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
 }
 BENCHMARK(BM_TimeDomainFitness)->Unit(benchmark::kMicrosecond);
+
+void BM_TimeDomainFitnessNoiseWeighted(benchmark::State& state) {
+  // The same record on an 8-bit grid's floors (steps 1/8 of each channel's RMS): eq. 3.5
+  // with the errors-in-variables weight, one sqrt and 3 multiply-adds more per band line.
+  const Setup& s = setup();
+  SubstructureRecord rec = s.record;
+  rec.quantisationStep.resize(5);
+  for (Eigen::Index c = 0; c < 5; ++c) {
+    const Eigen::RowVectorXd x = c < 3 ? rec.interface.row(c) : rec.internal.row(c - 3);
+    rec.quantisationStep[c] = std::sqrt(x.squaredNorm() / static_cast<double>(x.size())) / 8.0;
+  }
+  const TimeDomainObjective obj(s.reduced, rec, ObjectiveOptions{});
+  if (!obj.weighted()) state.SkipWithError("the record's floors did not switch the weighting on");
+  for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
+}
+BENCHMARK(BM_TimeDomainFitnessNoiseWeighted)->Unit(benchmark::kMicrosecond);
 
 void BM_FrequencyDomainFitness(benchmark::State& state) {
   const Setup& s = setup();

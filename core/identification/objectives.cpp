@@ -62,9 +62,9 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
 // smoothing width). The tail measures the whole floor when the noise dithers the quantiser;
 // a noise well below one step leaves the quantiser on one code there, and the tail reads
 // less than the rounding error of the busy signal during the drive, which the step gives.
-Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& opt, const Eigen::VectorXd& w, Eigen::Index kLo,
-                           Eigen::Index L) {
-  const double fs = r.sampleRate, df = fs / static_cast<double>(opt.nfft);
+Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& opt, const Eigen::VectorXd& w, Eigen::Index nfft,
+                           Eigen::Index kLo, Eigen::Index L) {
+  const double fs = r.sampleRate, df = fs / static_cast<double>(nfft);
   const Eigen::Index channels = 3 + r.internal.rows();
   Eigen::MatrixXd N = Eigen::MatrixXd::Zero(L, channels);
   if (r.quantisationStep.size() == channels)
@@ -86,16 +86,16 @@ Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& 
   const Eigen::Index half = static_cast<Eigen::Index>(std::llround(opt.noiseSmoothingHz / 2.0 / df));
   for (Eigen::Index c = 0; c < channels; ++c) {
     const Eigen::VectorXd x = channelRow(r, c).segment(nb, ne - nb).transpose();
-    Eigen::VectorXd cumulative = Eigen::VectorXd::Zero(opt.nfft / 2 + 2);  // running sum of the PSD over lines
+    Eigen::VectorXd cumulative = Eigen::VectorXd::Zero(nfft / 2 + 2);  // running sum of the PSD over lines
     int segments = 0;
     for (Eigen::Index s = 0; s + seg <= x.size(); s += seg / 2, ++segments) {
-      const Eigen::VectorXd p = dsp::rfft(x.segment(s, seg).cwiseProduct(w), opt.nfft).cwiseAbs2();
+      const Eigen::VectorXd p = dsp::rfft(x.segment(s, seg).cwiseProduct(w), nfft).cwiseAbs2();
       for (Eigen::Index k = 0; k < p.size(); ++k) cumulative[k + 1] += p[k];
     }
     for (Eigen::Index k = 1; k < cumulative.size(); ++k) cumulative[k] += cumulative[k - 1];
     const double scale = 2.0 / (fs * w.squaredNorm() * segments);
     for (Eigen::Index k = 0; k < L; ++k) {
-      const Eigen::Index lo = std::max<Eigen::Index>(1, kLo + k - half), hi = std::min<Eigen::Index>(opt.nfft / 2, kLo + k + half);
+      const Eigen::Index lo = std::max<Eigen::Index>(1, kLo + k - half), hi = std::min<Eigen::Index>(nfft / 2, kLo + k + half);
       N(k, c) = std::max(N(k, c), scale * (cumulative[hi + 1] - cumulative[lo]) / static_cast<double>(hi - lo + 1));
     }
   }
@@ -175,6 +175,22 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   if (measured_.rows() != model.outputCount())
     throw InputError(rec.label, "the record has " + std::to_string(measured_.rows()) + " internal channels, the model " +
                                     std::to_string(model.outputCount()));
+  if (opt.compensateNoise) {
+    // The quiet window's Welch segments as the frequency domain's, on this grid's lines.
+    const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, std::min(opt.segment, nfft_));
+    const Eigen::Index L = kHi_ - kLo_ + 1, no = measured_.rows();
+    const Eigen::MatrixXd N = noiseFloor(rec, opt, w, nfft_, kLo_, L);
+    const Eigen::VectorXd ref = N.rightCols(no).colwise().mean().transpose();
+    // Without a floor for every output, or with none on the interface, there is nothing to weight by.
+    if ((ref.array() > 0.0).all() && (N.leftCols(3).array() > 0.0).any()) {
+      noiseIn_ = N.leftCols(3);
+      noiseOut_ = N.rightCols(no);
+      noiseRef_ = ref;
+      measuredSpectrum_.resize(L, no);
+      for (Eigen::Index i = 0; i < no; ++i)
+        measuredSpectrum_.col(i) = dsp::rfft(rec.internal.row(i).head(n).transpose(), nfft_).segment(kLo_, L);
+    }
+  }
 }
 
 Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const {
@@ -185,34 +201,57 @@ Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const 
   return dsp::irfft(X, nfft_).head(x.size());
 }
 
+void TimeDomainObjective::cutSimulationSpectrum(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim, Eigen::Index i,
+                                                dsp::RealFftWorkspace& ws) const {
+  // Spectrum -> time, cut to the record's length, forward again, lines outside the band removed.
+  Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
+  Y[0] = 0.0;
+  outputSpectrum(Tre.col(i * 3).data(), Tim.col(i * 3).data(), Tre.rows(), inputRe_.data(), inputIm_.data(),
+                 reinterpret_cast<double*>(Y.data() + 1), omega_.size());
+  ws.backward();
+  ws.time().tail(nfft_ - samples_).setZero();
+  ws.forward();
+  Y.head(kLo_).setZero();
+  Y.tail(Y.size() - kHi_ - 1).setZero();
+}
+
 Eigen::MatrixXd TimeDomainObjective::simulated(const SubstructureParameters& p) const {
   Eigen::MatrixXd Tre, Tim;
   transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
-  // Per output: spectrum -> time, cut to the record's length, then the band filter
-  // (forward, lines outside the band removed, back), on one aligned workspace.
   dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
-  Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
-  Eigen::Map<Eigen::VectorXd> y = ws.time();
   const double scale = 1.0 / (static_cast<double>(nfft_) * static_cast<double>(nfft_));
   Eigen::MatrixXd out(measured_.rows(), measured_.cols());
   for (Eigen::Index i = 0; i < out.rows(); ++i) {
-    Y[0] = 0.0;
-    outputSpectrum(Tre.col(i * 3).data(), Tim.col(i * 3).data(), Tre.rows(), inputRe_.data(), inputIm_.data(),
-                   reinterpret_cast<double*>(Y.data() + 1), omega_.size());
+    cutSimulationSpectrum(Tre, Tim, i, ws);
     ws.backward();
-    y.tail(nfft_ - samples_).setZero();
-    ws.forward();
-    Y.head(kLo_).setZero();
-    Y.tail(Y.size() - kHi_ - 1).setZero();
-    ws.backward();
-    out.row(i) = y.segment(first_, last_ - first_).transpose() * scale;
+    out.row(i) = ws.time().segment(first_, last_ - first_).transpose() * scale;
   }
   return out;
 }
 
 Eigen::VectorXd TimeDomainObjective::residuals(const SubstructureParameters& p) const {
-  const Eigen::MatrixXd sim = simulated(p);
-  Eigen::MatrixXd r = (measured_ - sim);
+  Eigen::MatrixXd r;
+  if (!weighted()) {
+    r = measured_ - simulated(p);
+  } else {
+    Eigen::MatrixXd Tre, Tim;
+    transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
+    dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
+    Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
+    const double n = static_cast<double>(nfft_), scale = 1.0 / (n * n);
+    r.resize(measured_.rows(), measured_.cols());
+    for (Eigen::Index i = 0; i < r.rows(); ++i) {
+      cutSimulationSpectrum(Tre, Tim, i, ws);
+      for (Eigen::Index k = kLo_; k <= kHi_; ++k) {
+        const Eigen::Index b = k - kLo_, t = k - 1;  // band row; transfer row (lines from 1)
+        double v = noiseOut_(b, i);
+        for (int c = 0; c < 3; ++c) v += (Tre(t, i * 3 + c) * Tre(t, i * 3 + c) + Tim(t, i * 3 + c) * Tim(t, i * 3 + c)) * noiseIn_(b, c);
+        Y[k] = (measuredSpectrum_(b, i) * n - Y[k]) * std::sqrt(noiseRef_[i] / v);
+      }
+      ws.backward();
+      r.row(i) = ws.time().segment(first_, last_ - first_).transpose() * scale;
+    }
+  }
   for (Eigen::Index i = 0; i < r.rows(); ++i) r.row(i) *= scale_[i];
   return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());
 }
@@ -298,7 +337,7 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
   noiseIn_ = Eigen::MatrixXd::Zero(L, 3);
   if (opt.compensateNoise && !iv) {  // the instrument's cross-spectra need none
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(L, 3 + no);
-    for (const SubstructureRecord* r : records) N += noiseFloor(*r, opt, w, kLo, L) / static_cast<double>(records.size());
+    for (const SubstructureRecord* r : records) N += noiseFloor(*r, opt, w, opt.nfft, kLo, L) / static_cast<double>(records.size());
     noiseIn_ = N.leftCols(3);
     for (Eigen::Index j = 0; j < no; ++j) syy.col(j * no + j) -= N.col(3 + j).cast<std::complex<double>>();
   }

@@ -11,6 +11,10 @@
 #include "core/identification/record.h"
 #include "core/identification/reduced_substructure.h"
 
+namespace spud::dsp {
+class RealFftWorkspace;
+}
+
 namespace spud::ident {
 
 struct ObjectiveOptions {
@@ -28,14 +32,19 @@ struct ObjectiveOptions {
   // interface and internal channels that is uncorrelated with the force drops out in
   // expectation. Needs the record's force channel.
   bool instrumentalVariable = false;
-  // Frequency domain, PSD form, against errors in variables (issue 6, trap 3): each
-  // channel's noise PSD N_c is taken off in expectation, E[S_yy] = T (E[S_aa] - N_a) T^H + N_y,
-  // so the model is T S_aa T^H - T N_a T^H and the measurement S_yy - N_y. Without it, the
-  // input noise amplified by the resonance of T is answered with more damping. N_c on each
-  // line is the larger of the channel's quantisation floor (step^2 / (6 fs), times omega^2
-  // for the differentiated gyro, where SubstructureRecord::quantisationStep knows the steps)
-  // and, when a quiet window is given, its PSD there, smoothed over noiseSmoothingHz. Assumes
-  // each channel's noise is its own (independent sensors and scope channels) and stationary.
+  // Against errors in variables (issue 6, trap 3), both domains, from each channel's noise
+  // PSD N_c. N_c on each line is the larger of the channel's quantisation floor
+  // (step^2 / (6 fs), times omega^2 for the differentiated gyro, where
+  // SubstructureRecord::quantisationStep knows the steps) and, when a quiet window is given,
+  // its PSD there, smoothed over noiseSmoothingHz. Assumes each channel's noise is its own
+  // (independent sensors and scope channels) and stationary.
+  // - Frequency domain, PSD form: the noise is taken off in expectation,
+  //   E[S_yy] = T (E[S_aa] - N_a) T^H + N_y, so the model is T S_aa T^H - T N_a T^H and the
+  //   measurement S_yy - N_y. Without it, the input noise amplified by the resonance of T is
+  //   answered with more damping.
+  // - Time domain: each output's residual spectrum is weighted by 1 / sqrt(v_i) with
+  //   v_i = N_y,i + sum_c |T_ic|^2 N_a,c, the variance of the residual that noise alone leaves
+  //   at the true parameters (TimeDomainObjective::residuals).
   bool compensateNoise = true;
   // A stretch of each record with the shaker off, [noiseBeginSeconds, noiseEndSeconds) from
   // the record's first sample (as skip_seconds); none while noiseEndSeconds <= noiseBeginSeconds.
@@ -46,11 +55,23 @@ struct ObjectiveOptions {
 
 // Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
 // with both signals passed through the same band filter.
+//
+// With noise compensation (and a noise floor known for the record), the band filter of the
+// residual a^meas - a^sim also weights each line by sqrt(mean N_y,i / v_i), v_i as in
+// ObjectiveOptions::compensateNoise. Why: the simulation from noisy interface signals
+// carries the input noise through T, and eq. 3.5 counts that share, which grows with the
+// resonance, as misfit, so the plain fit lowers the resonance (more damping, a shifted
+// support_kr: 3.3% per record at 5% noise). Divided by its own standard deviation, the
+// noise's share has the same expected energy whatever the parameters (the weighted output
+// error of errors-in-variables identification), so its minimum in expectation lies at the
+// truth. The weight is 1 where the input noise is negligible against the output's.
 class TimeDomainObjective {
  public:
   TimeDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
-  // Residual vector (a^meas - a^sim) / sqrt(E[(a^meas)^2]) over outputs and used samples.
+  // Residual vector (a^meas - a^sim) / sqrt(E[(a^meas)^2]) over outputs and used samples,
+  // noise-weighted when weighted().
   Eigen::VectorXd residuals(const SubstructureParameters& p) const;
+  bool weighted() const { return noiseRef_.size() > 0; }
   double fitness(const SubstructureParameters& p) const;
   // Band-filtered measured and simulated outputs over the fitted samples (for plots).
   Eigen::MatrixXd measured() const { return measured_; }
@@ -58,6 +79,10 @@ class TimeDomainObjective {
 
  private:
   Eigen::VectorXd bandFilter(const Eigen::VectorXd& x) const;
+  // Output i simulated from the interface signals, cut to the record like the measurement:
+  // its spectrum times nfft, band lines only, left in ws.spectrum().
+  void cutSimulationSpectrum(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim, Eigen::Index i,
+                             dsp::RealFftWorkspace& ws) const;
 
   const ReducedSubstructure& model_;
   ObjectiveOptions opt_;
@@ -66,6 +91,12 @@ class TimeDomainObjective {
   Eigen::MatrixXd inputRe_, inputIm_;  // interface spectra, lines x 3
   Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
   Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
+  // Noise weighting (empty: none). Band lines kLo..kHi: the measured outputs' spectra
+  // (cut to the record), the interface and output noise PSDs, and per output the band mean
+  // of its own noise PSD, which makes the weight 1 where the input noise is negligible.
+  Eigen::MatrixXcd measuredSpectrum_;
+  Eigen::MatrixXd noiseIn_, noiseOut_;
+  Eigen::VectorXd noiseRef_;
 };
 
 // Frequency domain, eq. 4.1: fitness = 1 / (c + sum over band lines and j <= k of

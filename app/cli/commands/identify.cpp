@@ -105,7 +105,7 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     if (domain != "frequency") throw UsageError{"--instrument force applies to the frequency domain"};
     opt.objective.instrumentalVariable = true;
   }
-  // Frequency-domain noise compensation (ObjectiveOptions::compensateNoise): on unless
+  // Noise compensation of either domain (ObjectiveOptions::compensateNoise): on unless
   // --noise-compensation off; --noise-window BEGIN,END sets or overrides the session's
   // identification.noise_window_s.
   const std::string compensation = args.option("noise-compensation", "on");
@@ -257,8 +257,11 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
   json doc{{"domain", domain}, {"optimizer", optimizer}, {"polish", opt.polish}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},
            {"summary", summaryJson(sum)}, {"warnings", warnings}};
-  // How the frequency domain treated the noise (the time domain takes none off).
-  doc["noise_compensation"] = {{"on", domain == "frequency" && opt.objective.compensateNoise && !opt.objective.instrumentalVariable},
+  // How the noise was treated: the frequency domain takes it off the spectra, the time
+  // domain weights the residual by it (the instrument's cross-spectra need neither).
+  const bool compensated = opt.objective.compensateNoise && !opt.objective.instrumentalVariable;
+  doc["noise_compensation"] = {{"on", compensated},
+                               {"method", !compensated ? "none" : domain == "time" ? "residual weighted by its noise" : "noise taken off the spectra"},
                                {"window_s", settings["noise_window_s"]}};
   doc["pooled"] = pool;
   if (checkpoint) doc["checkpoint"] = {{"file", *checkpoint}, {"resumed", resumed}};

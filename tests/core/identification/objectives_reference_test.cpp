@@ -62,9 +62,9 @@ double timeDomainSum(const ReducedSubstructure& model, const SubstructureRecord&
 // out: the larger of the quantisation floor step^2 / (6 fs) (times omega^2 for the
 // differentiated gyro) and the quiet window's Welch PSD averaged over the lines within half
 // the smoothing width.
-Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOptions& o) {
-  const double fs = rec.sampleRate, df = fs / static_cast<double>(o.nfft);
-  const Eigen::Index nc = 3 + rec.internal.rows(), lines = o.nfft / 2 + 1;
+Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOptions& o, Eigen::Index nfft) {
+  const double fs = rec.sampleRate, df = fs / static_cast<double>(nfft);
+  const Eigen::Index nc = 3 + rec.internal.rows(), lines = nfft / 2 + 1;
   const Eigen::Index nb = std::llround(o.noiseBeginSeconds * fs), ne = std::llround(o.noiseEndSeconds * fs);
   const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, o.segment);
   const Eigen::Index half = std::llround(o.noiseSmoothingHz / 2.0 / df);
@@ -75,7 +75,7 @@ Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOption
     for (Eigen::Index s = nb; s + o.segment <= ne; s += o.segment / 2, ++segments) {
       const Eigen::VectorXd x = c < 3 ? rec.interface.row(c).segment(s, o.segment).transpose()
                                       : rec.internal.row(c - 3).segment(s, o.segment).transpose();
-      welch += dsp::rfft(x.cwiseProduct(w), o.nfft).cwiseAbs2();
+      welch += dsp::rfft(x.cwiseProduct(w), nfft).cwiseAbs2();
     }
     welch *= 2.0 / (fs * w.squaredNorm() * segments);
     for (Eigen::Index k = 0; k < lines; ++k) {
@@ -90,6 +90,49 @@ Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOption
     }
   }
   return out;
+}
+
+// Eq. 3.5 with the noise weighting: the residual's spectrum (both signals cut to the
+// record) times sqrt(mean N_y,i / v_i) on the band lines, v_i = N_y,i + sum_c |T_ic|^2 N_c,
+// zero elsewhere, back to time, compared after skip_seconds and before the end trim.
+double weightedTimeDomainSum(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& o,
+                             const SubstructureParameters& p) {
+  const Eigen::Index n = o.samples, nfft = nextPow2(2 * n), lines = nfft / 2;
+  const double fs = rec.sampleRate, df = fs / static_cast<double>(nfft);
+  const Eigen::Index first = std::llround(o.skipSeconds * fs), last = n - std::llround(o.endTrimSeconds * fs);
+  const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(o.bandLowHz / df)),
+                     kHi = static_cast<Eigen::Index>(std::floor(o.bandHighHz / df));
+  const Eigen::MatrixXd N = noiseLevels(rec, o, nfft);
+  Eigen::VectorXd omega(lines);
+  for (Eigen::Index k = 1; k <= lines; ++k) omega[k - 1] = 2 * std::numbers::pi * df * static_cast<double>(k);
+  std::vector<Eigen::MatrixXcd> T;
+  model.transfer(p, omega, T);
+  std::vector<Eigen::VectorXcd> X;
+  for (int c = 0; c < 3; ++c) X.push_back(dsp::rfft(rec.interface.row(c).head(n).transpose(), nfft));
+  auto bandOnly = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXcd Z = dsp::rfft(x.head(n), nfft);
+    for (Eigen::Index k = 0; k < Z.size(); ++k)
+      if (k < kLo || k > kHi) Z[k] = 0.0;
+    return Z;
+  };
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < rec.internal.rows(); ++i) {
+    Eigen::VectorXcd Y = Eigen::VectorXcd::Zero(lines + 1);
+    for (Eigen::Index k = 1; k <= lines; ++k)
+      for (int c = 0; c < 3; ++c) Y[k] += T[static_cast<size_t>(k - 1)](i, c) * X[static_cast<size_t>(c)][k];
+    const Eigen::VectorXcd sim = bandOnly(dsp::irfft(Y, nfft)), meas = bandOnly(rec.internal.row(i).transpose());
+    const double mean = N.col(3 + i).segment(kLo, kHi - kLo + 1).mean();
+    Eigen::VectorXcd R = meas - sim;
+    for (Eigen::Index k = kLo; k <= kHi; ++k) {
+      double v = N(k, 3 + i);
+      for (int c = 0; c < 3; ++c) v += std::norm(T[static_cast<size_t>(k - 1)](i, c)) * N(k, c);
+      R[k] *= std::sqrt(mean / v);
+    }
+    const Eigen::VectorXd r = dsp::irfft(R, nfft).segment(first, last - first);
+    const Eigen::VectorXd measBand = dsp::irfft(meas, nfft).segment(first, last - first);
+    sum += r.squaredNorm() / (measBand.squaredNorm() / static_cast<double>(last - first));
+  }
+  return sum;
 }
 
 // Eq. 4.1: Welch cross-spectral matrices of all channels (Hann segments, 50% overlap,
@@ -132,7 +175,7 @@ double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRe
   Eigen::VectorXd ms(no);
   for (Eigen::Index i = 0; i < no; ++i) ms[i] = rec.internal.row(i).segment(first, n - first).squaredNorm() / static_cast<double>(n - first);
   double sum = 0.0;
-  const Eigen::MatrixXd N = noise ? noiseLevels(rec, o) : Eigen::MatrixXd::Zero(o.nfft / 2 + 1, nc);
+  const Eigen::MatrixXd N = noise ? noiseLevels(rec, o, o.nfft) : Eigen::MatrixXd::Zero(o.nfft / 2 + 1, nc);
   for (Eigen::Index k = kLo; k <= kHi; ++k) {
     Eigen::MatrixXcd Sk = S[static_cast<size_t>(k - a)];
     for (Eigen::Index c = 0; c < nc; ++c) Sk(c, c) -= N(k, c);
@@ -142,6 +185,34 @@ double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRe
       for (Eigen::Index l = j; l < no; ++l) sum += std::abs(Sk(3 + j, 3 + l) - sim(j, l)) / std::sqrt(ms[j] * ms[l]);
   }
   return sum;
+}
+
+// A 5%-noise record that knows its channels' quantisation steps (the gyro's grows as
+// omega^2), 8192 samples; the objectives fit the first 4096.
+SubstructureRecord recordWithNoiseFloors() {
+  const auto& c = lab();
+  SyntheticRecordOptions so;
+  so.seed = 13;
+  so.samples = 8192;
+  so.noisePercent = 5.0;
+  SubstructureRecord rec = synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so);
+  rec.quantisationStep.resize(5);
+  for (Eigen::Index ch = 0; ch < 5; ++ch) {
+    const Eigen::VectorXd x = ch < 3 ? rec.interface.row(ch).transpose() : rec.internal.row(ch - 3).transpose();
+    rec.quantisationStep[ch] = 0.05 * std::sqrt(x.squaredNorm() / static_cast<double>(x.size()));
+  }
+  rec.quantisationStep[2] /= 2 * std::numbers::pi * 300.0;  // a step of angular velocity
+  rec.gyroDifferentiated = true;
+  return rec;
+}
+
+// The record's second half as the noise window. It is driven too, so the floor is far
+// from a noise floor: the tests that use it check arithmetic, not physics.
+ObjectiveOptions withSecondHalfAsNoiseWindow(const SubstructureRecord& rec) {
+  ObjectiveOptions o;
+  o.noiseBeginSeconds = 4096 / rec.sampleRate;
+  o.noiseEndSeconds = 8192 / rec.sampleRate;
+  return o;
 }
 
 const std::vector<SubstructureParameters>& parameterSets() {
@@ -163,6 +234,28 @@ TEST(ObjectiveReference, TimeDomainFitnessEqualsTheStraightforwardEq35) {
     std::cout << "[eq 3.5] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref << "\n";
     EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
   }
+}
+
+TEST(ObjectiveReference, NoiseWeightedTimeDomainFitnessEqualsTheStraightforwardWeightedEq35) {
+  // The residual spectrum weighted by sqrt(mean N_y / (N_y + sum_c |T_c|^2 N_c)), N from the
+  // record's quantisation steps and its second half; the physics is ErrorsInVariables.*.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = recordWithNoiseFloors();
+  const ObjectiveOptions o = withSecondHalfAsNoiseWindow(rec);
+  const TimeDomainObjective obj(model, rec, o);
+  ASSERT_TRUE(obj.weighted());
+  for (const SubstructureParameters& p : parameterSets()) {
+    const double ref = weightedTimeDomainSum(model, rec, o, p), fast = 1.0 / obj.fitness(p) - o.c;
+    std::cout << "[eq 3.5, noise-weighted] kr " << p.supportKr << ": sum " << ref << ", relative difference "
+              << std::abs(fast - ref) / ref << " (unweighted " << timeDomainSum(model, rec, o, p) << ")\n";
+    EXPECT_NEAR(fast, ref, 1e-11 * ref) << "kr " << p.supportKr << ", alpha " << p.alpha << ", beta " << p.beta;
+  }
+  // Without compensation, or without a known floor, the plain eq. 3.5.
+  ObjectiveOptions off = o;
+  off.compensateNoise = false;
+  EXPECT_FALSE(TimeDomainObjective(model, rec, off).weighted());
+  EXPECT_FALSE(TimeDomainObjective(model, c.record(11, 5.0), ObjectiveOptions{}).weighted());
 }
 
 TEST(ObjectiveReference, FrequencyDomainFitnessEqualsTheStraightforwardEq41) {
@@ -187,21 +280,8 @@ TEST(ObjectiveReference, NoiseCompensatedFrequencyDomainFitnessEqualsTheStraight
   // physics is QuantisationFloor.*.
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
-  SyntheticRecordOptions so;
-  so.seed = 13;
-  so.samples = 8192;
-  so.noisePercent = 5.0;
-  SubstructureRecord rec = synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so);
-  rec.quantisationStep.resize(5);
-  for (Eigen::Index ch = 0; ch < 5; ++ch) {
-    const Eigen::VectorXd x = ch < 3 ? rec.interface.row(ch).transpose() : rec.internal.row(ch - 3).transpose();
-    rec.quantisationStep[ch] = 0.05 * std::sqrt(x.squaredNorm() / static_cast<double>(x.size()));
-  }
-  rec.quantisationStep[2] /= 2 * std::numbers::pi * 300.0;  // a step of angular velocity
-  rec.gyroDifferentiated = true;
-  ObjectiveOptions o;
-  o.noiseBeginSeconds = 4096 / rec.sampleRate;
-  o.noiseEndSeconds = 8192 / rec.sampleRate;
+  const SubstructureRecord rec = recordWithNoiseFloors();
+  const ObjectiveOptions o = withSecondHalfAsNoiseWindow(rec);
   const FrequencyDomainObjective obj(model, rec, o);
   for (const SubstructureParameters& p : parameterSets()) {
     const double ref = frequencyDomainSum(model, rec, o, p, true), fast = 1.0 / obj.fitness(p) - o.c;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <numbers>
 
 #include "core/dsp/differentiate.h"
@@ -90,4 +91,46 @@ TEST(QuantisationFloor, CompensatedSpectraComeCloseToTheUnquantisedRecords) {
   ObjectiveOptions off;
   off.compensateNoise = false;
   EXPECT_EQ(FrequencyDomainObjective(model, clean, off).fitness(c.truth), reference.fitness(c.truth));
+}
+
+TEST(ErrorsInVariables, NoiseWeightedTimeDomainFitIsUnbiasedWherePlainEq35IsNot) {
+  // Issue 6, trap 3, in the time domain: simulated from a coarsely quantised interface, eq.
+  // 3.5 counts the resonance's amplification of the input noise as misfit, and its fit
+  // answers with damping on the upper bound and a shifted support_kr. Weighted by the
+  // residual's own noise (ObjectiveOptions::compensateNoise) the fit lands near the truth.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  constexpr double kCodesPerRms = 8.0;  // rounding noise 1 / (8 sqrt 12) = 3.6% of each channel's RMS
+  SyntheticRecordOptions so;
+  so.seed = 21;
+  so.samples = 8192;
+  const SubstructureRecord scope = recordedBy8BitScope(synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so), kCodesPerRms);
+  const std::vector<Unknown> unk = {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}, {"beta", 0.0, 2e-5}};
+  IdentifyOptions o;
+  o.domain = Domain::Time;
+  o.objective.samples = 8192;
+  o.objective.skipSeconds = 1.0;  // the unknown initial state has decayed to 2e-5
+  o.ga.runs = 6;                  // a reduced budget for the test (the study: 15 x 100 generations)
+  o.ga.generations = 40;
+  o.ga.seed = 11;
+  // The in-band damping ratio of the substructure mode near 450 Hz.
+  const double w = 2 * std::numbers::pi * 450.0;
+  auto zeta = [&](const SubstructureParameters& p) { return p.alpha / (2 * w) + p.beta * w / 2; };
+  std::map<bool, RecordIdentification> fit;
+  for (bool weighted : {false, true}) {
+    o.objective.compensateNoise = weighted;
+    fit[weighted] = identifyRecord(model, scope, c.truth, unk, o);
+    const SubstructureParameters& p = fit[weighted].parameters;
+    std::cout << "[errors in variables] " << (weighted ? "noise-weighted" : "plain eq. 3.5") << ": support_kr " << p.supportKr
+              << " (truth " << c.truth.supportKr << ", " << 100 * (p.supportKr / c.truth.supportKr - 1) << "%), zeta "
+              << 100 * zeta(p) << "% (truth " << 100 * zeta(c.truth) << "%)\n";
+  }
+  const double errPlain = std::abs(fit[false].parameters.supportKr / c.truth.supportKr - 1),
+               errWeighted = std::abs(fit[true].parameters.supportKr / c.truth.supportKr - 1);
+  // The plain fit's damping bias; one record pins the weighted fit's damping only loosely
+  // (over the virtual lab's ten records at 5% noise it spans 0.7 to 1.8 times the truth).
+  EXPECT_GT(zeta(fit[false].parameters), 4 * zeta(c.truth));
+  EXPECT_LT(std::abs(std::log(zeta(fit[true].parameters) / zeta(c.truth))), std::log(4.0));
+  EXPECT_LT(errWeighted, 0.5 * errPlain);
+  EXPECT_LT(errWeighted, 0.01);
 }
