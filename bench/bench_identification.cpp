@@ -4,6 +4,7 @@
 //   BM_TimeDomainFitness           eq. 3.5 on 4096 samples (all 4096 lines, two 8192-point FFT passes per output)
 //   BM_TimeDomainFitnessNoiseWeighted  the same with the errors-in-variables weight
 //   BM_FrequencyDomainFitness      eq. 4.1 on 2458 lines (T S_aa T^H per line)
+//   BM_FrequencyDomainFitnessNoiseWeighted  the same with the noise taken off and the weight
 #include <benchmark/benchmark.h>
 
 #include <numbers>
@@ -84,17 +85,22 @@ void BM_TimeDomainFitness(benchmark::State& state) {
 }
 BENCHMARK(BM_TimeDomainFitness)->Unit(benchmark::kMicrosecond);
 
-void BM_TimeDomainFitnessNoiseWeighted(benchmark::State& state) {
-  // The same record on an 8-bit grid's floors (steps 1/8 of each channel's RMS): eq. 3.5
-  // with the errors-in-variables weight, one sqrt and 3 multiply-adds more per band line.
-  const Setup& s = setup();
-  SubstructureRecord rec = s.record;
+// The benchmark record on an 8-bit grid's floors (steps 1/8 of each channel's RMS), which
+// switch the errors-in-variables weight on.
+SubstructureRecord recordWithFloors() {
+  SubstructureRecord rec = setup().record;
   rec.quantisationStep.resize(5);
   for (Eigen::Index c = 0; c < 5; ++c) {
     const Eigen::RowVectorXd x = c < 3 ? rec.interface.row(c) : rec.internal.row(c - 3);
     rec.quantisationStep[c] = std::sqrt(x.squaredNorm() / static_cast<double>(x.size())) / 8.0;
   }
-  const TimeDomainObjective obj(s.reduced, rec, ObjectiveOptions{});
+  return rec;
+}
+
+void BM_TimeDomainFitnessNoiseWeighted(benchmark::State& state) {
+  // Eq. 3.5 with the weight: one sqrt, one division and ~15 flops more per band line and output.
+  const Setup& s = setup();
+  const TimeDomainObjective obj(s.reduced, recordWithFloors(), ObjectiveOptions{});
   if (!obj.weighted()) state.SkipWithError("the record's floors did not switch the weighting on");
   for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
 }
@@ -106,5 +112,15 @@ void BM_FrequencyDomainFitness(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
 }
 BENCHMARK(BM_FrequencyDomainFitness)->Unit(benchmark::kMicrosecond);
+
+void BM_FrequencyDomainFitnessNoiseWeighted(benchmark::State& state) {
+  // Eq. 4.1 with the noise taken off and the weight: per line the residual noise of each
+  // output (3 multiply-adds per interface channel), then one sqrt and one division per term.
+  const Setup& s = setup();
+  const FrequencyDomainObjective obj(s.reduced, recordWithFloors(), ObjectiveOptions{});
+  if (!obj.weighted()) state.SkipWithError("the record's floors did not switch the weighting on");
+  for (auto _ : state) benchmark::DoNotOptimize(obj.fitness(s.p));
+}
+BENCHMARK(BM_FrequencyDomainFitnessNoiseWeighted)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

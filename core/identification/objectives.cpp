@@ -340,6 +340,11 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
     for (const SubstructureRecord* r : records) N += noiseFloor(*r, opt, w, opt.nfft, kLo, L) / static_cast<double>(records.size());
     noiseIn_ = N.leftCols(3);
     for (Eigen::Index j = 0; j < no; ++j) syy.col(j * no + j) -= N.col(3 + j).cast<std::complex<double>>();
+    if ((N.rightCols(no).array() > 0.0).all() && (noiseIn_.array() > 0.0).any()) {
+      noiseOut_ = N.rightCols(no);
+      power_.resize(L, no);
+      for (Eigen::Index j = 0; j < no; ++j) power_.col(j) = syy.col(j * no + j).real().cwiseMax(0.0);
+    }
   }
   syyRe_ = syy.real(), syyIm_ = syy.imag();
   freqHz_ = Eigen::VectorXd::LinSpaced(kHi - kLo + 1, kLo * df, kHi * df);
@@ -370,6 +375,8 @@ struct CrossTerms {
   const double* weight;           // no x no, column-major
   const double* noise;            // N_a, L x 3 (zero without noise compensation)
   Eigen::Index no, L;
+  // The errors-in-variables weight (null: none): N_y and the measured auto-PSD less N_y, L x no.
+  const double *noiseOut = nullptr, *power = nullptr;
 };
 
 // (T N_a T^H)_jl on line k: sum_c N_c T_jc conj(T_lc), the expected share of the interface
@@ -384,6 +391,27 @@ __attribute__((always_inline)) inline void inputNoiseTerm(const CrossTerms& t, E
     re += n * (u * a + v * b);
     im += n * (v * a - u * b);
   }
+}
+
+// Per output j on lines k0..k0+n-1 into v[j * kLineChunk + k]: the residual's noise PSD at
+// the true parameters, v_j = N_y,j + (T N_a T^H)_jj.
+__attribute__((always_inline)) inline void residualNoise(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* v) {
+  for (Eigen::Index j = 0; j < t.no; ++j)
+    SPUD_IVDEP
+    for (Eigen::Index k = 0; k < n; ++k) {
+      double nr, ni;
+      inputNoiseTerm(t, j, j, k0 + k, nr, ni);
+      v[j * kLineChunk + k] = t.noiseOut[j * t.L + k0 + k] + nr;
+    }
+}
+
+// The weight of term (j, l) on line k: sqrt(sigma_ref^2 / sigma^2) with the Welch
+// estimate's variance of the residual at the true parameters, sigma^2 ~ P_j v_l + P_l v_j +
+// v_j v_l (P the output PSD, v the residual's noise PSD), and sigma_ref^2 the same with the
+// outputs' own noise N_y for v. 1 where the input noise is negligible; below 1 where the
+// resonance amplifies it, so that its share weighs the same whatever the parameters.
+__attribute__((always_inline)) inline double noiseWeight(double pj, double pl, double nj, double nl, double vj, double vl) {
+  return std::sqrt((pj * nl + pl * nj + nj * nl) / (pj * vl + pl * vj + vj * vl));
 }
 
 // W = T L on lines k0..k0+n-1, wr/wi[(j * 3 + d) * kLineChunk + k], so that
@@ -423,10 +451,11 @@ __attribute__((always_inline)) inline void factorProduct(const CrossTerms& t, Ei
 // its term is an absolute value. All inner loops run over lines (vectorised); cloned for
 // AVX2+FMA where the CPU has it.
 __attribute__((target_clones("arch=x86-64-v3", "default")))
-void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr, double* wi, double* acc,
+void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, double* wr, double* wi, double* v, double* acc,
                         double* residuals) {
   const Eigen::Index L = t.L, no = t.no, pairs = no * (no + 1) / 2;
   factorProduct(t, k0, n, wr, wi);
+  if (t.noiseOut) residualNoise(t, k0, n, v);
   Eigen::Index pair = 0;
   for (Eigen::Index j = 0; j < no; ++j)
     for (Eigen::Index l = j; l < no; ++l, ++pair) {
@@ -445,7 +474,6 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
           for (int d = 0; d < 3; ++d) s += ajr[d * kLineChunk + k] * ajr[d * kLineChunk + k] + aji[d * kLineChunk + k] * aji[d * kLineChunk + k];
           inputNoiseTerm(t, j, j, k0 + k, nr, ni);
           r[k] = std::fabs(mr[k] - s + nr) * w;
-          acc[k] += r[k];
         }
       } else {
         SPUD_IVDEP
@@ -461,9 +489,15 @@ void crossResidualChunk(const CrossTerms& t, Eigen::Index k0, Eigen::Index n, do
           inputNoiseTerm(t, j, l, k0 + k, nr, ni);
           const double dr = mr[k] - sr + nr, di = mi[k] - si + ni;
           r[k] = std::sqrt(dr * dr + di * di) * w;
-          acc[k] += r[k];
         }
       }
+      if (t.noiseOut) {
+        const double *pj = t.power + j * L + k0, *pl = t.power + l * L + k0, *nj = t.noiseOut + j * L + k0,
+                     *nl = t.noiseOut + l * L + k0, *vj = v + j * kLineChunk, *vl = v + l * kLineChunk;
+        SPUD_IVDEP
+        for (Eigen::Index k = 0; k < n; ++k) r[k] *= noiseWeight(pj[k], pl[k], nj[k], nl[k], vj[k], vl[k]);
+      }
+      for (Eigen::Index k = 0; k < n; ++k) acc[k] += r[k];
       // Apart from the loops above, which a conditional scattered store kept scalar.
       if (residuals)
         for (Eigen::Index k = 0; k < n; ++k) residuals[(k0 + k) * pairs + pair] = r[k];
@@ -509,11 +543,13 @@ double FrequencyDomainObjective::evaluate(const SubstructureParameters& p, Eigen
     return sum;
   }
   if (residuals) residuals->resize(L * no * (no + 1) / 2);
-  const CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), noiseIn_.data(), no, L};
-  std::vector<double> u(static_cast<size_t>(2 * no * 3 * kLineChunk)), acc(static_cast<size_t>(kLineChunk), 0.0);
+  CrossTerms t{Tre.data(), Tim.data(), saaFactor_.data(), syyRe_.data(), syyIm_.data(), weight_.data(), noiseIn_.data(), no, L};
+  if (weighted()) t.noiseOut = noiseOut_.data(), t.power = power_.data();
+  // Chunk buffers: W = T L (real and imaginary parts), then v.
+  std::vector<double> u(static_cast<size_t>(7 * no * kLineChunk)), acc(static_cast<size_t>(kLineChunk), 0.0);
   for (Eigen::Index k0 = 0; k0 < L; k0 += kLineChunk)
-    crossResidualChunk(t, k0, std::min(kLineChunk, L - k0), u.data(), u.data() + no * 3 * kLineChunk, acc.data(),
-                       residuals ? residuals->data() : nullptr);
+    crossResidualChunk(t, k0, std::min(kLineChunk, L - k0), u.data(), u.data() + no * 3 * kLineChunk, u.data() + no * 6 * kLineChunk,
+                       acc.data(), residuals ? residuals->data() : nullptr);
   double sum = 0.0;
   for (double a : acc) sum += a;
   return sum;

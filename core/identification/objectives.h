@@ -41,7 +41,9 @@ struct ObjectiveOptions {
   // - Frequency domain, PSD form: the noise is taken off in expectation,
   //   E[S_yy] = T (E[S_aa] - N_a) T^H + N_y, so the model is T S_aa T^H - T N_a T^H and the
   //   measurement S_yy - N_y. Without it, the input noise amplified by the resonance of T is
-  //   answered with more damping.
+  //   answered with more damping. That removes the bias of the mean, not of the spread: the
+  //   estimate's scatter still grows with |T|^2 N_a, and the |.| of eq. 4.1 counts it. So
+  //   each term is also weighted by the residual's noise (FrequencyDomainObjective).
   // - Time domain: each output's residual spectrum is weighted by 1 / sqrt(v_i) with
   //   v_i = N_y,i + sum_c |T_ic|^2 N_a,c, the variance of the residual that noise alone leaves
   //   at the true parameters (TimeDomainObjective::residuals).
@@ -104,6 +106,15 @@ class TimeDomainObjective {
 // interface noise term T N_a T^H and against S^meas less N_y when noise is compensated.
 // The thesis normalises by E[a_j a_k]; its square-root form here cannot vanish for an
 // uncorrelated pair.
+//
+// With noise compensation (and floors known on every output line), each term is also
+// weighted by sqrt(sigma_ref^2 / sigma^2): sigma^2 = P_j v_l + P_l v_j + v_j v_l is the Welch
+// estimate's variance of the residual at the true parameters (to a constant), P the measured
+// output PSD less N_y, v_j = N_y,j + (T N_a T^H)_jj the residual's noise PSD; sigma_ref^2 is
+// the same with N_y for v. The weight is 1 where the input noise is negligible, and takes
+// the resonance's amplified input noise out of the terms as the time domain's weight does:
+// on the virtual lab's ten 5%-noise records, the support_kr error of the mean falls from
+// 1.06% to 0.24% (docs/studies/errors-in-variables-frequency.md).
 class FrequencyDomainObjective {
  public:
   FrequencyDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
@@ -116,6 +127,9 @@ class FrequencyDomainObjective {
                            const ObjectiveOptions& opt);
   Eigen::VectorXd residuals(const SubstructureParameters& p) const;  // weighted |S^meas - S^sim| terms
   double fitness(const SubstructureParameters& p) const;
+  // Whether the terms carry the errors-in-variables weight (noise compensation with a floor
+  // known on every output's line and on the interface).
+  bool weighted() const { return noiseOut_.size() > 0; }
   const Eigen::VectorXd& frequencyHz() const { return freqHz_; }
   // Measured and simulated auto-PSD of each output on the band lines (for plots).
   Eigen::MatrixXd measuredPsd() const;
@@ -139,6 +153,8 @@ class FrequencyDomainObjective {
   Eigen::MatrixXd weight_;                   // 1 / sqrt(E[a_j^2] E[a_k^2])
   Eigen::VectorXd ivWeight_;                 // 1 / sqrt(E[a_j^2] E[f^2])
   Eigen::MatrixXd noiseIn_;                  // N_a on the band lines, L x 3 (zero without compensation)
+  // The errors-in-variables weight (empty: none): N_y and the measured auto-PSD less N_y, L x outputs.
+  Eigen::MatrixXd noiseOut_, power_;
 };
 
 }  // namespace spud::ident

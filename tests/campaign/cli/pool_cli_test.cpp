@@ -1,9 +1,10 @@
 // identify --pool (issue 6, "average over records"): the chosen records are fitted together,
 // one parameter set, reported as one record whose label joins theirs and whose "record"
-// lists their files; the summary is that one value. And the noise-compensation options'
-// bad values, refused before any computation.
+// lists their files; the summary is that one value. And the noise compensation: what it
+// does to the pooled fit, and its options' bad values, refused before any computation.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.h"
@@ -32,6 +33,28 @@ TEST(IdentifyPool, TheChosenRecordsAreFittedTogetherAsOne) {
   // The demo session names its records' quiet end; the frequency domain uses it.
   EXPECT_EQ(doc["noise_compensation"]["on"], true);
   EXPECT_EQ(doc["noise_compensation"]["window_s"], json({2.624, 5.0}));
+}
+
+TEST(IdentifyNoiseOptions, CompensationTakesTheNoiseBiasOffThePooledFrequencyDomainFit) {
+  // Issue 6, trap 3: the demo's ten records (5% noise, 8-bit scope, the drive's first 1 s
+  // of each 2 s window) pooled. Without compensation the input noise that the resonance
+  // amplifies is read as misfit: damping on its bound, support_kr low. Taken off the spectra
+  // and weighted out of the terms, both come near the truth (550 N m/rad, alpha 0.5 1/s,
+  // beta 2e-6 s: zeta 0.29% at 448 Hz). Measured: off 541.6 and 3.17%, on 547.0 and 0.15%.
+  const std::string demo = test::resourcePath("sessions/demo");
+  std::map<std::string, json> fit;
+  for (const std::string onOff : {"on", "off"}) {
+    const auto r = test::runCli("identify " + demo + " --domain frequency --pool --jobs 2 --noise-compensation " + onOff + " --json");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    fit[onOff] = json::parse(r.out)["records"][0]["parameters"];
+  }
+  const double w = 2 * 3.141592653589793 * 448.0, truthKr = 550.0, truthZeta = 0.5 / (2 * w) + 2e-6 * w / 2;
+  auto zeta = [&](const json& p) { return p["alpha"].get<double>() / (2 * w) + p["beta"].get<double>() * w / 2; };
+  auto krError = [&](const json& p) { return std::abs(p["support_kr"].get<double>() / truthKr - 1); };
+  EXPECT_GT(zeta(fit["off"]), 5 * truthZeta);
+  EXPECT_LT(zeta(fit["on"]), 3 * truthZeta);
+  EXPECT_LT(krError(fit["on"]), 0.01);
+  EXPECT_LT(krError(fit["on"]), 0.5 * krError(fit["off"]));
 }
 
 TEST(IdentifyNoiseOptions, BadValuesAreRefusedNamingTheOption) {

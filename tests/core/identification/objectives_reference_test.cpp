@@ -181,8 +181,23 @@ double frequencyDomainSum(const ReducedSubstructure& model, const SubstructureRe
     for (Eigen::Index c = 0; c < nc; ++c) Sk(c, c) -= N(k, c);
     const Eigen::MatrixXcd& Tk = T[static_cast<size_t>(k - kLo)];
     const Eigen::MatrixXcd sim = Tk * Sk.topLeftCorner(3, 3) * Tk.adjoint();
+    // With the noise, each term weighted by sqrt(sigma_ref^2 / sigma^2), sigma^2 = P_j v_l +
+    // P_l v_j + v_j v_l: P the measured output PSD less N_y (at least 0), v_j = N_y,j +
+    // sum_c |T_jc|^2 N_c, and sigma_ref^2 the same with N_y for v.
+    auto weight = [&](Eigen::Index j, Eigen::Index l) {
+      if (!noise) return 1.0;
+      auto v = [&](Eigen::Index i) {
+        double x = N(k, 3 + i);
+        for (int ch = 0; ch < 3; ++ch) x += std::norm(Tk(i, ch)) * N(k, ch);
+        return x;
+      };
+      const double pj = std::max(0.0, Sk(3 + j, 3 + j).real()), pl = std::max(0.0, Sk(3 + l, 3 + l).real());
+      const double nj = N(k, 3 + j), nl = N(k, 3 + l);
+      return std::sqrt((pj * nl + pl * nj + nj * nl) / (pj * v(l) + pl * v(j) + v(j) * v(l)));
+    };
     for (Eigen::Index j = 0; j < no; ++j)
-      for (Eigen::Index l = j; l < no; ++l) sum += std::abs(Sk(3 + j, 3 + l) - sim(j, l)) / std::sqrt(ms[j] * ms[l]);
+      for (Eigen::Index l = j; l < no; ++l)
+        sum += std::abs(Sk(3 + j, 3 + l) - sim(j, l)) / std::sqrt(ms[j] * ms[l]) * weight(j, l);
   }
   return sum;
 }
@@ -274,15 +289,17 @@ TEST(ObjectiveReference, FrequencyDomainFitnessEqualsTheStraightforwardEq41) {
 }
 
 TEST(ObjectiveReference, NoiseCompensatedFrequencyDomainFitnessEqualsTheStraightforwardEq41) {
-  // Noise taken off: T (S_aa - N_a) T^H against S_yy - N_y, with N from the record's
-  // quantisation steps (the gyro's grows as omega^2) and from a second stretch of it. That
-  // stretch is driven too, so N is far from a noise floor: this checks the arithmetic; the
-  // physics is QuantisationFloor.*.
+  // Noise taken off: T (S_aa - N_a) T^H against S_yy - N_y, each term weighted by the
+  // residual's noise, with N from the record's quantisation steps (the gyro's grows as
+  // omega^2) and from a second stretch of it. That stretch is driven too, so N is far from
+  // a noise floor: this checks the arithmetic; the physics is QuantisationFloor.* and
+  // ErrorsInVariables.*.
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
   const SubstructureRecord rec = recordWithNoiseFloors();
   const ObjectiveOptions o = withSecondHalfAsNoiseWindow(rec);
   const FrequencyDomainObjective obj(model, rec, o);
+  ASSERT_TRUE(obj.weighted());
   for (const SubstructureParameters& p : parameterSets()) {
     const double ref = frequencyDomainSum(model, rec, o, p, true), fast = 1.0 / obj.fitness(p) - o.c;
     std::cout << "[eq 4.1, noise off] kr " << p.supportKr << ": sum " << ref << ", relative difference " << std::abs(fast - ref) / ref

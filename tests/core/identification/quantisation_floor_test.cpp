@@ -93,11 +93,20 @@ TEST(QuantisationFloor, CompensatedSpectraComeCloseToTheUnquantisedRecords) {
   EXPECT_EQ(FrequencyDomainObjective(model, clean, off).fitness(c.truth), reference.fitness(c.truth));
 }
 
-TEST(ErrorsInVariables, NoiseWeightedTimeDomainFitIsUnbiasedWherePlainEq35IsNot) {
-  // Issue 6, trap 3, in the time domain: simulated from a coarsely quantised interface, eq.
-  // 3.5 counts the resonance's amplification of the input noise as misfit, and its fit
-  // answers with damping on the upper bound and a shifted support_kr. Weighted by the
-  // residual's own noise (ObjectiveOptions::compensateNoise) the fit lands near the truth.
+namespace {
+
+// The in-band damping ratio of the substructure mode near 450 Hz.
+double zetaNear450Hz(const SubstructureParameters& p) {
+  const double w = 2 * std::numbers::pi * 450.0;
+  return p.alpha / (2 * w) + p.beta * w / 2;
+}
+
+// Identification of one synthetic record recorded by a coarse 8-bit scope, with or without
+// the noise compensation (ObjectiveOptions::compensateNoise), at a reduced GA budget. (The
+// frequency domain shows no bias on it: the drive lasts the whole record, so no Welch
+// segment falls where the interface is quiet. Its test is on the virtual lab's records,
+// IdentifyNoiseOptions.* in tests/campaign/cli.)
+SubstructureParameters fitCoarseScopeRecord(Domain domain, bool compensate) {
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
   constexpr double kCodesPerRms = 8.0;  // rounding noise 1 / (8 sqrt 12) = 3.6% of each channel's RMS
@@ -107,30 +116,34 @@ TEST(ErrorsInVariables, NoiseWeightedTimeDomainFitIsUnbiasedWherePlainEq35IsNot)
   const SubstructureRecord scope = recordedBy8BitScope(synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so), kCodesPerRms);
   const std::vector<Unknown> unk = {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}, {"beta", 0.0, 2e-5}};
   IdentifyOptions o;
-  o.domain = Domain::Time;
+  o.domain = domain;
   o.objective.samples = 8192;
   o.objective.skipSeconds = 1.0;  // the unknown initial state has decayed to 2e-5
-  o.ga.runs = 6;                  // a reduced budget for the test (the study: 15 x 100 generations)
+  o.objective.compensateNoise = compensate;
+  o.ga.runs = 6;  // a reduced budget for the test (the study: 15 x 100 generations)
   o.ga.generations = 40;
   o.ga.seed = 11;
-  // The in-band damping ratio of the substructure mode near 450 Hz.
-  const double w = 2 * std::numbers::pi * 450.0;
-  auto zeta = [&](const SubstructureParameters& p) { return p.alpha / (2 * w) + p.beta * w / 2; };
-  std::map<bool, RecordIdentification> fit;
-  for (bool weighted : {false, true}) {
-    o.objective.compensateNoise = weighted;
-    fit[weighted] = identifyRecord(model, scope, c.truth, unk, o);
-    const SubstructureParameters& p = fit[weighted].parameters;
-    std::cout << "[errors in variables] " << (weighted ? "noise-weighted" : "plain eq. 3.5") << ": support_kr " << p.supportKr
-              << " (truth " << c.truth.supportKr << ", " << 100 * (p.supportKr / c.truth.supportKr - 1) << "%), zeta "
-              << 100 * zeta(p) << "% (truth " << 100 * zeta(c.truth) << "%)\n";
-  }
-  const double errPlain = std::abs(fit[false].parameters.supportKr / c.truth.supportKr - 1),
-               errWeighted = std::abs(fit[true].parameters.supportKr / c.truth.supportKr - 1);
+  const SubstructureParameters p = identifyRecord(model, scope, c.truth, unk, o).parameters;
+  std::cout << "[errors in variables] " << (domain == Domain::Time ? "time" : "frequency") << (compensate ? ", compensated" : ", plain")
+            << ": support_kr " << p.supportKr << " (truth " << c.truth.supportKr << ", " << 100 * (p.supportKr / c.truth.supportKr - 1)
+            << "%), zeta " << 100 * zetaNear450Hz(p) << "% (truth " << 100 * zetaNear450Hz(c.truth) << "%)\n";
+  return p;
+}
+
+}  // namespace
+
+TEST(ErrorsInVariables, NoiseWeightedTimeDomainFitIsUnbiasedWherePlainEq35IsNot) {
+  // Issue 6, trap 3, in the time domain: simulated from a coarsely quantised interface, eq.
+  // 3.5 counts the resonance's amplification of the input noise as misfit, and its fit
+  // answers with damping on the upper bound and a shifted support_kr. Weighted by the
+  // residual's own noise the fit lands near the truth.
+  const SubstructureParameters truth = lab().truth, plain = fitCoarseScopeRecord(Domain::Time, false),
+                               weighted = fitCoarseScopeRecord(Domain::Time, true);
+  const double errPlain = std::abs(plain.supportKr / truth.supportKr - 1), errWeighted = std::abs(weighted.supportKr / truth.supportKr - 1);
   // The plain fit's damping bias; one record pins the weighted fit's damping only loosely
   // (over the virtual lab's ten records at 5% noise it spans 0.7 to 1.8 times the truth).
-  EXPECT_GT(zeta(fit[false].parameters), 4 * zeta(c.truth));
-  EXPECT_LT(std::abs(std::log(zeta(fit[true].parameters) / zeta(c.truth))), std::log(4.0));
+  EXPECT_GT(zetaNear450Hz(plain), 4 * zetaNear450Hz(truth));
+  EXPECT_LT(std::abs(std::log(zetaNear450Hz(weighted) / zetaNear450Hz(truth))), std::log(4.0));
   EXPECT_LT(errWeighted, 0.5 * errPlain);
   EXPECT_LT(errWeighted, 0.01);
 }
