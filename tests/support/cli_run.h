@@ -3,10 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace spud::test {
 
@@ -34,9 +38,24 @@ inline std::string slurp(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+// The scratch folders this process made, removed when it exits so that test runs leave
+// nothing behind; set SPUDLAB_KEEP_TEST_FILES to keep them for a post-mortem.
+struct ScratchFolders {
+  std::vector<std::filesystem::path> made;
+  ~ScratchFolders() {
+    if (std::getenv("SPUDLAB_KEEP_TEST_FILES")) return;
+    for (const auto& d : made) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+
 // A scratch folder of this test process (CTest runs a file's tests in parallel processes).
 inline std::filesystem::path processTempDir(const std::string& tag) {
+  static ScratchFolders folders;
   const auto d = std::filesystem::temp_directory_path() / ("spudlab-" + tag + "-" + std::to_string(::getpid()));
+  if (std::find(folders.made.begin(), folders.made.end(), d) == folders.made.end()) folders.made.push_back(d);
   std::filesystem::create_directories(d);
   return d;
 }

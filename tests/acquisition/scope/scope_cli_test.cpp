@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "acquisition/scope/scope_writer.h"
+#include "support/cli_run.h"
 #include "support/expect_close.h"
 
 using namespace spud;
@@ -22,8 +23,7 @@ struct CliRun {
 };
 CliRun cli(const std::string& args) {
   // One folder per test process: CTest runs the tests of this file in parallel.
-  const fs::path dir = fs::temp_directory_path() / ("spudlab-scope-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = spud::test::processTempDir("scope-cli");
   const std::string cmd = std::string(SPUDLAB_CLI) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int rc = std::system(cmd.c_str());
   auto slurp = [](const fs::path& p) {
@@ -41,8 +41,7 @@ fs::path writeRecord(const std::string& name, int channels) {
     c.values = {1.124, 0.5248, -1.124, 0.0};
     r.channels.push_back(c);
   }
-  const fs::path dir = fs::temp_directory_path() / ("spudlab-scope-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = spud::test::processTempDir("scope-cli");
   const fs::path p = dir / name;
   std::ofstream(p) << acq::writeScopeCsv(r, acq::ScopeFormat::Plain);
   return p;
