@@ -4,3 +4,7 @@ if(_benches)
   add_executable(spudlab-bench ${_benches})
   target_link_libraries(spudlab-bench PRIVATE spudlab_core spudlab_acquisition spudlab_calibration benchmark::benchmark_main)
 endif()
+
+# The prototype numerical study (thesis chapter 3; a study of minutes, not a benchmark).
+add_executable(spudlab-prototype-study prototype_study.cpp)
+target_link_libraries(spudlab-prototype-study PRIVATE spudlab_core)

@@ -57,7 +57,7 @@ Eigen::MatrixXd hermitianFactor3(const Eigen::MatrixXcd& s) {
 }
 
 // A record's noise PSD on the band lines kLo..kLo+L-1 (lines x channels, interface 3 then
-// internal): per line the larger of the quantisation floor and the quiet window's Welch PSD
+// internal): per line the largest of the quantisation floor, the known white noise and the quiet window's Welch PSD
 // (Hann segments `w` with 50% overlap, zero-padded to nfft, averaged over +-half the
 // smoothing width). The tail measures the whole floor when the noise dithers the quantiser;
 // a noise well below one step leaves the quantiser on one code there, and the tail reads
@@ -75,6 +75,9 @@ Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& 
         N(k, c) = (c == 2 && r.gyroDifferentiated) ? level * omega * omega : level;
       }
     }
+  if (r.whiteNoiseRms.size() == channels)  // one-sided PSD of white noise: 2 sigma^2 / fs
+    for (Eigen::Index c = 0; c < channels; ++c)
+      N.col(c) = N.col(c).cwiseMax(2.0 * r.whiteNoiseRms[c] * r.whiteNoiseRms[c] / fs);
   if (!opt.hasNoiseWindow()) return N;
   const Eigen::Index nb = static_cast<Eigen::Index>(std::llround(opt.noiseBeginSeconds * fs)),
                      ne = std::min<Eigen::Index>(static_cast<Eigen::Index>(std::llround(opt.noiseEndSeconds * fs)), r.interface.cols());

@@ -18,6 +18,9 @@ struct SubstructureRecord {
   // grows as omega^2.
   Eigen::VectorXd quantisationStep;
   bool gyroDifferentiated = false;
+  // Optional (empty: not known), per channel as quantisationStep: the RMS of white noise
+  // known to lie on the channel, as in a numerical study that adds it.
+  Eigen::VectorXd whiteNoiseRms;
 };
 
 // Channel c of a record, as the spectra order them: the interface's three, then the
