@@ -293,7 +293,7 @@ TEST(ObjectiveReference, NoiseCompensatedFrequencyDomainFitnessEqualsTheStraight
   // residual's noise, with N from the record's quantisation steps (the gyro's grows as
   // omega^2) and from a second stretch of it. That stretch is driven too, so N is far from
   // a noise floor: this checks the arithmetic; the physics is QuantisationFloor.* and
-  // ErrorsInVariables.*.
+  // IdentifyNoiseOptions.* (tests/campaign/cli).
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
   const SubstructureRecord rec = recordWithNoiseFloors();
