@@ -89,8 +89,9 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
     b->setToolTip(tip);
     return b;
   };
-  const QString quietTip = tr("A stretch of every record with the shaker off (from the record's first sample): the frequency domain "
-                              "measures each channel's noise there and takes it off. The same begin and end: none");
+  const QString quietTip = tr("A stretch of every record with the shaker off (from the record's first sample): each channel's noise "
+                              "is measured there; the frequency domain takes it off the spectra and both domains weight their "
+                              "residual by it. The same begin and end: none");
   quietBegin_ = seconds(quietTip);
   quietBegin_->setObjectName("quietWindowBegin");
   quietEnd_ = seconds(quietTip);
