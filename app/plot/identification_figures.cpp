@@ -32,7 +32,9 @@ FigurePtr fitnessHistoryFigure(const IdentificationHistory& h) {
     best.x.push_back(g), best.y.push_back(s.bestFitness);
     mean.x.push_back(g), mean.y.push_back(s.meanFitness);
   }
-  plot->series = {std::move(best), std::move(mean)};
+  // The best drawn last: once the population has converged the two curves coincide, and
+  // the best is the one to see.
+  plot->series = {std::move(mean), std::move(best)};
   // A band per SSRM run shows where the limits were narrowed.
   for (int r = 2; h.generationsPerRun > 0 && !h.samples.empty() && r <= h.samples.back().run; r += 2)
     plot->spans.push_back({double((r - 1) * h.generationsPerRun), double(r * h.generationsPerRun), QString()});
