@@ -183,12 +183,12 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
     const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, std::min(opt.segment, nfft_));
     const Eigen::Index L = kHi_ - kLo_ + 1, no = measured_.rows();
     const Eigen::MatrixXd N = noiseFloor(rec, opt, w, nfft_, kLo_, L);
-    const Eigen::VectorXd ref = N.rightCols(no).colwise().mean().transpose();
-    // Without a floor for every output, or with none on the interface, there is nothing to weight by.
-    if ((ref.array() > 0.0).all() && (N.leftCols(3).array() > 0.0).any()) {
+    // Without a floor on every output line (which keeps v > 0), or with none on the
+    // interface, there is nothing to weight by.
+    if ((N.rightCols(no).array() > 0.0).all() && (N.leftCols(3).array() > 0.0).any()) {
       noiseIn_ = N.leftCols(3);
       noiseOut_ = N.rightCols(no);
-      noiseRef_ = ref;
+      noiseRef_ = N.rightCols(no).colwise().mean().transpose();
       measuredSpectrum_.resize(L, no);
       for (Eigen::Index i = 0; i < no; ++i)
         measuredSpectrum_.col(i) = dsp::rfft(rec.internal.row(i).head(n).transpose(), nfft_).segment(kLo_, L);
