@@ -28,7 +28,8 @@ struct Prototype {
 
   std::vector<Location> internalStations() const {
     std::vector<Location> out;
-    for (const FrameNode& n : buildFrameModel(rig).nodes())
+    const FrameModel nodesOnly = buildFrameModel(rig);  // (a range-for over a temporary's nodes() would dangle)
+    for (const FrameNode& n : nodesOnly.nodes())
       if (n.leg == 0 && n.height > 1e-9 && n.height < kInterface - 1e-9) out.push_back(Location::onLeg(0, n.height));
     return out;
   }
