@@ -105,6 +105,13 @@ Eigen::MatrixXd noiseFloor(const SubstructureRecord& r, const ObjectiveOptions& 
   return N;
 }
 
+// Whether noise floors N (lines x channels: interface 3, then `outputs`) let both domains
+// weight by the residual's noise: a floor on every output line keeps the residual's noise
+// PSD v > 0, and without any on the interface there is no input noise to weigh.
+bool floorsAllowTheNoiseWeight(const Eigen::MatrixXd& N, Eigen::Index outputs) {
+  return (N.rightCols(outputs).array() > 0.0).all() && (N.leftCols(3).array() > 0.0).any();
+}
+
 // Y_k = sum_c T_c(w_k) X_c(w_k) on n lines, written interleaved (re, im) into the FFT
 // workspace. T's three columns of one output lie `stride` apart, X's three `n` apart.
 __attribute__((target_clones("arch=x86-64-v3", "default")))
@@ -167,10 +174,18 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
     inputIm_.col(c) = X.imag();
   }
   samples_ = n;
+  // The measured outputs through the study's zero-phase "filter window": zero padding, then
+  // every line outside the band removed. Their band lines are kept for the noise weight.
+  const Eigen::Index L = kHi_ - kLo_ + 1;
+  Eigen::MatrixXcd measuredBand(L, rec.internal.rows());
   measured_.resize(rec.internal.rows(), last_ - first_);
   scale_.resize(rec.internal.rows());
   for (Eigen::Index i = 0; i < rec.internal.rows(); ++i) {
-    measured_.row(i) = bandFilter(rec.internal.row(i).head(n).transpose()).segment(first_, last_ - first_).transpose();
+    Eigen::VectorXcd X = dsp::rfft(rec.internal.row(i).head(n).transpose(), nfft_);
+    X.head(kLo_).setZero();
+    X.tail(X.size() - kHi_ - 1).setZero();
+    measuredBand.col(i) = X.segment(kLo_, L);
+    measured_.row(i) = dsp::irfft(X, nfft_).segment(first_, last_ - first_).transpose();
     const double ms = measured_.row(i).squaredNorm() / static_cast<double>(measured_.cols());
     if (!(ms > 0.0)) throw InputError(rec.label, "internal channel " + std::to_string(i) + " carries no signal in the band");
     scale_[i] = 1.0 / std::sqrt(ms);
@@ -181,27 +196,15 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   if (opt.compensateNoise) {
     // The quiet window's Welch segments as the frequency domain's, on this grid's lines.
     const Eigen::VectorXd w = dsp::makeWindow(dsp::Window::Hann, std::min(opt.segment, nfft_));
-    const Eigen::Index L = kHi_ - kLo_ + 1, no = measured_.rows();
+    const Eigen::Index no = measured_.rows();
     const Eigen::MatrixXd N = noiseFloor(rec, opt, w, nfft_, kLo_, L);
-    // Without a floor on every output line (which keeps v > 0), or with none on the
-    // interface, there is nothing to weight by.
-    if ((N.rightCols(no).array() > 0.0).all() && (N.leftCols(3).array() > 0.0).any()) {
+    if (floorsAllowTheNoiseWeight(N, no)) {
       noiseIn_ = N.leftCols(3);
       noiseOut_ = N.rightCols(no);
       noiseRef_ = N.rightCols(no).colwise().mean().transpose();
-      measuredSpectrum_.resize(L, no);
-      for (Eigen::Index i = 0; i < no; ++i)
-        measuredSpectrum_.col(i) = dsp::rfft(rec.internal.row(i).head(n).transpose(), nfft_).segment(kLo_, L);
+      measuredSpectrum_ = measuredBand;
     }
   }
-}
-
-Eigen::VectorXd TimeDomainObjective::bandFilter(const Eigen::VectorXd& x) const {
-  // Zero-phase "filter window" of the study: zero padding, then every line outside the band removed.
-  Eigen::VectorXcd X = dsp::rfft(x, nfft_);
-  X.head(kLo_).setZero();
-  X.tail(X.size() - kHi_ - 1).setZero();
-  return dsp::irfft(X, nfft_).head(x.size());
 }
 
 void TimeDomainObjective::cutSimulationSpectrum(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim, Eigen::Index i,
@@ -343,7 +346,7 @@ FrequencyDomainObjective::FrequencyDomainObjective(const ReducedSubstructure& mo
     for (const SubstructureRecord* r : records) N += noiseFloor(*r, opt, w, opt.nfft, kLo, L) / static_cast<double>(records.size());
     noiseIn_ = N.leftCols(3);
     for (Eigen::Index j = 0; j < no; ++j) syy.col(j * no + j) -= N.col(3 + j).cast<std::complex<double>>();
-    if ((N.rightCols(no).array() > 0.0).all() && (noiseIn_.array() > 0.0).any()) {
+    if (floorsAllowTheNoiseWeight(N, no)) {
       noiseOut_ = N.rightCols(no);
       power_.resize(L, no);
       for (Eigen::Index j = 0; j < no; ++j) power_.col(j) = syy.col(j * no + j).real().cwiseMax(0.0);

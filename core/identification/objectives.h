@@ -33,10 +33,11 @@ struct ObjectiveOptions {
   // expectation. Needs the record's force channel.
   bool instrumentalVariable = false;
   // Against errors in variables (issue 6, trap 3), both domains, from each channel's noise
-  // PSD N_c. N_c on each line is the larger of the channel's quantisation floor
+  // PSD N_c. N_c on each line is the largest of the channel's quantisation floor
   // (step^2 / (6 fs), times omega^2 for the differentiated gyro, where
-  // SubstructureRecord::quantisationStep knows the steps) and, when a quiet window is given,
-  // its PSD there, smoothed over noiseSmoothingHz. Assumes each channel's noise is its own
+  // SubstructureRecord::quantisationStep knows the steps), the white noise the record
+  // declares (SubstructureRecord::whiteNoiseRms: 2 sigma^2 / fs) and, when a quiet window is
+  // given, its PSD there, smoothed over noiseSmoothingHz. Assumes each channel's noise is its own
   // (independent sensors and scope channels) and stationary.
   // - Frequency domain, PSD form: the noise is taken off in expectation,
   //   E[S_yy] = T (E[S_aa] - N_a) T^H + N_y, so the model is T S_aa T^H - T N_a T^H and the
@@ -80,7 +81,6 @@ class TimeDomainObjective {
   Eigen::MatrixXd simulated(const SubstructureParameters& p) const;
 
  private:
-  Eigen::VectorXd bandFilter(const Eigen::VectorXd& x) const;
   // Output i simulated from the interface signals, cut to the record like the measurement:
   // its spectrum times nfft, band lines only, left in ws.spectrum().
   void cutSimulationSpectrum(const Eigen::MatrixXd& Tre, const Eigen::MatrixXd& Tim, Eigen::Index i,
