@@ -32,6 +32,23 @@ Eigen::VectorXd addWhiteNoise(Eigen::MatrixXd& y, double percent, Rng& rng) {
   return sigma;
 }
 
+// The `outputs` responses H(w) P(w) to the rows of `loads` (inputs x samples at fs), by the
+// exact transfer functions on a spectrum zero-padded to at least twice the length (linear,
+// not circular, convolution), DC removed; samples pre .. pre + samples - 1 of them.
+Eigen::MatrixXd responses(const ModalTransfer& H, Eigen::Index outputs, const Eigen::MatrixXd& loads, double fs, Eigen::Index pre,
+                          Eigen::Index samples) {
+  Eigen::Index nfft = 1;
+  while (nfft < 2 * loads.cols()) nfft <<= 1;
+  Eigen::MatrixXcd F(loads.rows(), nfft / 2 + 1);
+  for (Eigen::Index j = 0; j < loads.rows(); ++j) F.row(j) = dsp::rfft(loads.row(j).transpose(), nfft).transpose();
+  Eigen::MatrixXcd Y = Eigen::MatrixXcd::Zero(outputs, F.cols());
+  for (Eigen::Index k = 1; k < F.cols(); ++k)
+    Y.col(k) = H.at(2 * std::numbers::pi * fs * static_cast<double>(k) / static_cast<double>(nfft)) * F.col(k);
+  Eigen::MatrixXd out(outputs, samples);
+  for (Eigen::Index i = 0; i < Y.rows(); ++i) out.row(i) = dsp::irfft(Y.row(i).transpose(), nfft).segment(pre, samples).transpose();
+  return out;
+}
+
 }  // namespace
 
 SubstructureRecord synthesizeRecord(const FrameModel& model, const StructuralMatrices& s, int leg, double h,
@@ -41,16 +58,7 @@ SubstructureRecord synthesizeRecord(const FrameModel& model, const StructuralMat
   const ModalTransfer H(model, s, outs, b);
   const Eigen::Index total = o.preSamples + o.samples;
   const Eigen::VectorXd force = o.forceRms * dsp::bandLimitedNoise(total, o.sampleRate, o.forceLowHz, o.forceHighHz, o.seed);
-  Eigen::Index nfft = 1;
-  while (nfft < 2 * total) nfft <<= 1;
-  const Eigen::VectorXcd F = dsp::rfft(force, nfft);
-  Eigen::MatrixXcd Y(outs.size(), F.size());
-  for (Eigen::Index k = 0; k < F.size(); ++k) {
-    const double w = 2 * std::numbers::pi * o.sampleRate * static_cast<double>(k) / static_cast<double>(nfft);
-    Y.col(k) = (k == 0 ? Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(outs.size())) : Eigen::VectorXcd(H.at(w).col(0))) * F[k];
-  }
-  Eigen::MatrixXd y(outs.size(), o.samples);
-  for (Eigen::Index i = 0; i < Y.rows(); ++i) y.row(i) = dsp::irfft(Y.row(i).transpose(), nfft).segment(o.preSamples, o.samples).transpose();
+  Eigen::MatrixXd y = responses(H, static_cast<Eigen::Index>(outs.size()), force.transpose(), o.sampleRate, o.preSamples, o.samples);
   Rng rng(o.seed * 7777 + 13);
   addWhiteNoise(y, o.noisePercent, rng);
   SubstructureRecord r;
@@ -73,17 +81,12 @@ SubstructureRecord synthesizeWaveRecord(const FrameModel& model, const Structura
   for (Eigen::Index d = 0; d < w.P.rows(); ++d)
     if (w.P.row(d).cwiseAbs().maxCoeff() > 0.0) loaded.push_back(d);
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(w.P.rows(), static_cast<Eigen::Index>(loaded.size()));
-  for (size_t j = 0; j < loaded.size(); ++j) B(loaded[j], static_cast<Eigen::Index>(j)) = 1.0;
-  const ModalTransfer H(model, s, outs, B);
-  Eigen::Index nfft = 1;
-  while (nfft < 2 * total) nfft <<= 1;
-  Eigen::MatrixXcd F(static_cast<Eigen::Index>(loaded.size()), nfft / 2 + 1);
-  for (size_t j = 0; j < loaded.size(); ++j) F.row(static_cast<Eigen::Index>(j)) = dsp::rfft(w.P.row(loaded[j]).transpose(), nfft).transpose();
-  Eigen::MatrixXcd Y = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(outs.size()), F.cols());
-  for (Eigen::Index k = 1; k < F.cols(); ++k)
-    Y.col(k) = H.at(2 * std::numbers::pi * o.sampleRate * static_cast<double>(k) / static_cast<double>(nfft)) * F.col(k);
-  Eigen::MatrixXd y(outs.size(), o.samples);
-  for (Eigen::Index i = 0; i < Y.rows(); ++i) y.row(i) = dsp::irfft(Y.row(i).transpose(), nfft).segment(o.preSamples, o.samples).transpose();
+  Eigen::MatrixXd loads(static_cast<Eigen::Index>(loaded.size()), total);
+  for (size_t j = 0; j < loaded.size(); ++j) {
+    B(loaded[j], static_cast<Eigen::Index>(j)) = 1.0;
+    loads.row(static_cast<Eigen::Index>(j)) = w.P.row(loaded[j]);
+  }
+  Eigen::MatrixXd y = responses(ModalTransfer(model, s, outs, B), static_cast<Eigen::Index>(outs.size()), loads, o.sampleRate, o.preSamples, o.samples);
   SubstructureRecord r;
   r.label = "wave seed " + std::to_string(o.seed);
   r.sampleRate = o.sampleRate;
