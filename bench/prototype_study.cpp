@@ -17,11 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/hydro/jonswap.h"
 #include "core/identification/identify.h"
-#include "core/identification/synthetic_record.h"
-#include "core/model/builtin_rigs.h"
-#include "core/model/damping.h"
+#include "core/identification/prototype_substructure.h"
 
 using namespace spud;
 using namespace spud::ident;
@@ -54,19 +51,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  constexpr double kInterface = 60.0;
-  const RigSpec rig = prototypeRig(PrototypeFoundation::Franklin);
-  std::vector<Location> stations;
-  const FrameModel probe = buildFrameModel(rig);
-  for (const FrameNode& n : probe.nodes())
-    if (n.leg == 0 && n.height > 1e-9 && n.height < kInterface - 1e-9) stations.push_back(Location::onLeg(0, n.height));
-  const FrameModel model = buildFrameModel(rig, stations);
-  const StructuralMatrices s = structuralMatrices(model);
-  std::vector<OutputSpec> internal;
-  for (const Location& at : stations) internal.push_back(outputForQuantity("acceleration_x", at, "internal"));
-  const ReducedSubstructure reduced(model, 0, kInterface, internal);
-  const SubstructureParameters truth{*rig.legs[0].support.kr, rig.damping.alpha, rig.damping.beta};
-  std::printf("substructure 2: %zu internal accelerometers, truth kr %.4g N m/rad, alpha %.4g 1/s, beta %.4g s\n", internal.size(),
+  const PrototypeSubstructure2 proto;
+  const ReducedSubstructure reduced(proto.model, 0, PrototypeSubstructure2::kInterfaceHeight, proto.internal);
+  const SubstructureParameters& truth = proto.truth;
+  std::printf("substructure 2: %zu internal accelerometers, truth kr %.4g N m/rad, alpha %.4g 1/s, beta %.4g s\n", proto.internal.size(),
               truth.supportKr, truth.alpha, truth.beta);
   const std::vector<Unknown> unknowns{{"support_kr", truth.supportKr / 2, truth.supportKr * 2},
                                       {"alpha", truth.alpha / 2, truth.alpha * 2},
@@ -77,17 +65,13 @@ int main(int argc, char** argv) {
       WaveRecordOptions wo;
       wo.noisePercent = std::stod(noise);
       wo.seed = static_cast<std::uint64_t>(r + 1);
-      recs.push_back(synthesizeWaveRecord(model, s, hydro::franklinSea(), 0, kInterface, internal, wo));
+      recs.push_back(proto.record(wo));
     }
     for (const std::string& domain : domains)
       for (const std::string& comp : compensation) {
         IdentifyOptions o;
         o.domain = domain == "time" ? Domain::Time : Domain::Frequency;
-        o.objective.bandLowHz = 0.04;
-        o.objective.bandHighHz = 3.0;
-        o.objective.samples = 4096;
-        o.objective.skipSeconds = 30.0;
-        o.objective.endTrimSeconds = 5.0;
+        o.objective = prototypeObjectiveOptions();
         o.objective.compensateNoise = comp == "on";
         o.ga.runs = runs;
         o.ga.generations = generations;
