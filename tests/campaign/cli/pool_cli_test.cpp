@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.h"
@@ -48,7 +49,7 @@ TEST(IdentifyNoiseOptions, CompensationTakesTheNoiseBiasOffThePooledFrequencyDom
     ASSERT_EQ(r.rc, 0) << r.out;
     fit[onOff] = json::parse(r.out)["records"][0]["parameters"];
   }
-  const double w = 2 * 3.141592653589793 * 448.0, truthKr = 550.0, truthZeta = 0.5 / (2 * w) + 2e-6 * w / 2;
+  const double w = 2 * std::numbers::pi * 448.0, truthKr = 550.0, truthZeta = 0.5 / (2 * w) + 2e-6 * w / 2;
   auto zeta = [&](const json& p) { return p["alpha"].get<double>() / (2 * w) + p["beta"].get<double>() * w / 2; };
   auto krError = [&](const json& p) { return std::abs(p["support_kr"].get<double>() / truthKr - 1); };
   EXPECT_GT(zeta(fit["off"]), 5 * truthZeta);
