@@ -83,8 +83,9 @@ LoadedRecord SessionIdentification::load(std::size_t index) const {
       std::ostringstream m;
       m << rec.label << ": around the substructure mode at " << std::llround(inBandModes_.front()) << " Hz the interface channel "
         << recorded[c].channel << " is only " << std::llround(worst)
-        << " dB above its quantisation floor; the noise on the interface inputs biases the identified damping upward (and "
-           "support_kr in the time domain). Use a finer vertical range or band-pass the channel before the scope.";
+        << " dB above its quantisation floor; the noise on the interface inputs leaves the damping poorly determined (with "
+           "--noise-compensation off it also biases the damping upward, and support_kr in the time domain). Use a finer "
+           "vertical range or band-pass the channel before the scope.";
       out.warnings.push_back(m.str());
     }
   }
