@@ -8,6 +8,18 @@ function(spudlab_library name dir)
   target_compile_definitions(${name} PUBLIC SPUDLAB_VERSION="${PROJECT_VERSION}")
 endfunction()
 
+# spudlab_hot_kernels(FILE...): sources holding the identification's inner loops, compiled
+# at -O3 in the default (RelWithDebInfo, -O2) build as in Release. GCC 12 vectorises at -O2
+# only with its "very cheap" cost model, which rejects loops that need runtime alias checks
+# or a scalar epilogue: at -O2 one frequency-domain identification of the demo's record F1
+# took 7.0 s, at -O3 3.5 s, with the same fitness to the last bit. The sanitizer and fuzz
+# builds keep their own flags (-O1 for ASan's speed and reports).
+function(spudlab_hot_kernels)
+  if(NOT SPUDLAB_SANITIZE AND NOT SPUDLAB_FUZZ)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo>:-O3>")
+  endif()
+endfunction()
+
 # spudlab_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV ...]): one GoogleTest
 # executable registered with CTest. Tests find data through SPUDLAB_* defines.
 function(spudlab_test name)

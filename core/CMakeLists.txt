@@ -5,3 +5,4 @@ target_link_libraries(spudlab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_
 # pagmo2 (the library optimisers of ga/global_search.cpp) is used by that one file only.
 target_link_libraries(spudlab_core PRIVATE Pagmo::pagmo)
 target_compile_definitions(spudlab_core PUBLIC EIGEN_MPL2_ONLY)
+spudlab_hot_kernels(identification/objectives.cpp identification/reduced_substructure.cpp identification/rank_one_eigen.cpp)
