@@ -12,12 +12,11 @@ endfunction()
 # at -O3 in the default (RelWithDebInfo, -O2) build as in Release. GCC 12 vectorises at -O2
 # only with its "very cheap" cost model, which rejects loops that need runtime alias checks
 # or a scalar epilogue: at -O2 one frequency-domain identification of the demo's record F1
-# took 7.0 s, at -O3 3.5 s, with the same fitness to the last bit. The sanitizer and fuzz
-# builds keep their own flags (-O1 for ASan's speed and reports).
+# took 7.3 s, at -O3 3.9 s, with the same fitness to the last bit. The sanitizer build
+# (RelWithDebInfo at -O1) gets them at -O3 too: ASan instruments every access at any
+# level, and the identification tests spend their time in these loops.
 function(spudlab_hot_kernels)
-  if(NOT SPUDLAB_SANITIZE AND NOT SPUDLAB_FUZZ)
-    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo>:-O3>")
-  endif()
+  set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo>:-O3>")
 endfunction()
 
 # spudlab_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV ...]): one GoogleTest
