@@ -165,15 +165,20 @@ acq::ExcitationOptions ExcitationPage::options() const {
   return o;
 }
 
-void ExcitationPage::generate() {
-  if (job_->running()) return;
-  acq::ExcitationOptions o;
+std::optional<acq::ExcitationOptions> ExcitationPage::optionsOrShowWhy() {
   try {
-    o = options();
+    return options();
   } catch (const std::exception& e) {
     status_->setText(errorHtml(QString::fromStdString(e.what())));
-    return;
+    return std::nullopt;
   }
+}
+
+void ExcitationPage::generate() {
+  if (job_->running()) return;
+  const std::optional<acq::ExcitationOptions> valid = optionsOrShowWhy();
+  if (!valid) return;
+  const acq::ExcitationOptions o = *valid;
   auto result = std::make_shared<std::vector<acq::Excitation>>();
   onFinished_ = [this, result, o] {
     generated_ = std::move(*result);
@@ -192,7 +197,6 @@ void ExcitationPage::generate() {
     if (!generated_.empty()) files_->setCurrentRow(0);
     emit generationFinished();
   };
-  if (job_->running()) return;
   setBusy(true);
   progress_->setValue(0);
   job_->start(tr("Generating excitation"), [o, result](JobContext& ctx) {
@@ -229,19 +233,14 @@ void ExcitationPage::chooseFolderAndWrite() {
 
 void ExcitationPage::writeTo(const QString& folder, bool overwrite) {
   if (job_->running()) return;
-  acq::ExcitationOptions o;
-  try {
-    o = options();
-  } catch (const std::exception& e) {
-    status_->setText(errorHtml(QString::fromStdString(e.what())));
-    return;
-  }
+  const std::optional<acq::ExcitationOptions> valid = optionsOrShowWhy();
+  if (!valid) return;
+  const acq::ExcitationOptions o = *valid;
   auto written = std::make_shared<std::vector<acq::ExcitationFile>>();
   onFinished_ = [this, written, folder] {
     status_->setText(tr("Wrote %1 WAV file(s) with sidecars to %2").arg(written->size()).arg(folder));
     emit writeFinished(folder);
   };
-  if (job_->running()) return;
   setBusy(true);
   job_->start(tr("Writing excitation"), [o, folder, overwrite, written](JobContext& ctx) {
     ctx.report(0.0, "generating and writing the set");

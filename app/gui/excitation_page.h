@@ -6,6 +6,7 @@
 #include <QWidget>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "acquisition/excitation/excitation_generator.h"
@@ -45,6 +46,8 @@ class ExcitationPage : public QWidget {
   void writeFinished(const QString& folder);
 
  private:
+  // options(), or none after the status line has said why the form is refused.
+  std::optional<acq::ExcitationOptions> optionsOrShowWhy();
   void showPreview(int index);
   void chooseFolderAndWrite();
   void setBusy(bool busy);
