@@ -148,7 +148,10 @@ def main():
         sess = os.path.join(a.out, name)
         run([a.cli, "vlab", cpath, "--out", sess, "--truth", os.path.join(a.out, name + ".truth.json"), "--force"])
         t0 = time.time()
-        d = json.loads(run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"]))
+        out = run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"])
+        with open(sess + ".diagnosis.json", "w") as f:  # the whole report, to look into a case later
+            f.write(out)
+        d = json.loads(out)
         v = d["verdict"]
         true = normalised(effect) if blocks else "none"
         # The fitted parameters of the hypothesis the verdict names, per effect.
@@ -164,6 +167,7 @@ def main():
                "truth": {e: truth_value(e, b) for e, b in blocks.items()} if blocks else None,
                "shrink_pct": v["heldout_shrink_pct"], "kr_before": v["support_kr_before"], "kr_after": v["support_kr_after"],
                "equally_likely": v["equally_likely"], "location": d["baseline"]["location"]["region"],
+               "explained_at": d["baseline"]["location"].get("explained_at", ""),
                "located": located(effect, d["baseline"]["location"]) if blocks and "+" not in effect else None,
                "pairs_tried": len(d.get("pairs", [])),
                "stages_z": {k: s["z"] for k, s in d["baseline"]["stages"].items()}, "seconds": time.time() - t0}
