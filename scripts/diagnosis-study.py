@@ -11,6 +11,8 @@ diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink t
 Magnitude 1 is the virtual lab's default of each effect; 0 and 2 are milder and
 stronger. Null cases (no effect) run once per seed. `--pairs` adds cases with two
 effects at once (each at the given magnitudes), which the diagnosis must name together.
+Each case's session, truth file and whole diagnosis report (<case>.diagnosis.json) stay in
+--out; the rows and tables go to --out/study.json and stdout.
 """
 import argparse
 import json
