@@ -8,3 +8,7 @@ endif()
 # The prototype numerical study (thesis chapter 3; a study of minutes, not a benchmark).
 add_executable(spudlab-prototype-study prototype_study.cpp)
 target_link_libraries(spudlab-prototype-study PRIVATE spudlab_core)
+
+# Regenerates core/dsp/fft_wisdom.inc (the time-domain objective's tuned FFT plans).
+add_executable(spudlab-fft-wisdom fft_wisdom.cpp)
+target_link_libraries(spudlab-fft-wisdom PRIVATE PkgConfig::FFTW3)

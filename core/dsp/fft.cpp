@@ -13,9 +13,19 @@
 namespace spud::dsp {
 namespace {
 
-// Plans are made once per length with FFTW_ESTIMATE (deterministic: the same plan,
-// hence the same bits, on every run) on aligned scratch arrays and executed with the
-// new-array interface, which FFTW documents as thread-safe.
+#include "core/dsp/fft_wisdom.inc"  // kShippedWisdom
+
+// Plans are made once per length on aligned scratch arrays and executed with the new-array
+// interface, which FFTW documents as thread-safe. Every plan is deterministic: the same plan,
+// hence the same bits, on every run, which seeded identifications and resumed checkpoints
+// rely on. So no plan is measured at run time (FFTW_MEASURE picks by timing, and two runs
+// could pick differently):
+// - the time-domain objective's workspaces (RealFftWorkspace, six transforms per
+//   evaluation) take FFTW_PATIENT plans from wisdom made once and shipped
+//   (fft_wisdom.inc, bench/fft_wisdom.cpp). At 8192 points the c2r transform takes 9.6 us
+//   with them against 19.8 us with FFTW_ESTIMATE, the r2c 9.6 against 12.1 (this VM);
+// - everything else, and the workspaces where the shipped wisdom does not apply (other
+//   lengths, a CPU or FFTW build without its codelets), plans with FFTW_ESTIMATE.
 struct PlanPair {
   fftw_plan forward = nullptr;
   fftw_plan backward = nullptr;
@@ -41,10 +51,16 @@ const PlanPair& plansFor(Eigen::Index n, Layout layout) {
   // FFTW picks SIMD kernels by CPU, which can change the last bit between machines;
   // portable plans give up SIMD so that generated signals are bit-identical everywhere.
   // Aligned plans run only on fftw_alloc'd arrays (RealFftWorkspace), like the ones planned on.
+  if (layout == Layout::Aligned && fftw_import_wisdom_from_string(kShippedWisdom)) {
+    // Wisdom only, never a measurement; then forgotten, so that no other plan uses it.
+    p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_PATIENT | FFTW_WISDOM_ONLY);
+    p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, FFTW_PATIENT | FFTW_WISDOM_ONLY);
+    fftw_forget_wisdom();
+  }
   const unsigned flags = FFTW_ESTIMATE | (layout == Layout::Aligned ? 0u : FFTW_UNALIGNED) |
                          (layout == Layout::Portable ? FFTW_NO_SIMD : 0u);
-  p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, flags);
-  p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, flags);
+  if (!p.forward) p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, flags);
+  if (!p.backward) p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, flags);
   fftw_free(in);
   fftw_free(out);
   if (!p.forward || !p.backward) throw NumericalError("FFTW could not plan a transform of length " + std::to_string(n));

@@ -22,6 +22,7 @@ Eigen::VectorXd irfft(const Eigen::Ref<const Eigen::VectorXcd>& X, Eigen::Index 
 // irfft plan for unaligned data (and FFTW copies through a buffer). Each workspace owns
 // its buffers (one per thread); the plans are shared and executed with FFTW's new-array
 // interface, which is thread-safe. Unnormalised both ways: backward(forward(x)) = n x.
+// At 8192 and 16384 points the plans are FFTW_PATIENT ones from shipped wisdom (fft.cpp).
 class RealFftWorkspace {
  public:
   explicit RealFftWorkspace(Eigen::Index n);

@@ -32,6 +32,23 @@ TEST(Fft, ParsevalHoldsForZeroPaddedTransform) {
   EXPECT_TRUE(test::relClose(e / nfft, x.squaredNorm(), 1e-12));
 }
 
+// The workspace's plans come from shipped FFTW_PATIENT wisdom at 8192 and 16384 points (the
+// time-domain objective's lengths) and from FFTW_ESTIMATE elsewhere: a different algorithm
+// from rfft/irfft's, the same transform to rounding.
+TEST(Fft, WorkspaceTransformsEqualThePlainOnesAtEveryPlanSource) {
+  for (const Eigen::Index n : {Eigen::Index(8192), Eigen::Index(16384), Eigen::Index(4096)}) {
+    const Eigen::VectorXd x = dsp::bandLimitedNoise(n, 2000.0, 0.0, 1000.0, 11);
+    dsp::RealFftWorkspace ws(n);
+    ws.time() = x;
+    ws.forward();
+    const Eigen::VectorXcd X = dsp::rfft(x);
+    const double scale = X.cwiseAbs().maxCoeff();
+    EXPECT_LT((Eigen::VectorXcd(ws.spectrum()) - X).cwiseAbs().maxCoeff(), 1e-13 * scale) << n;
+    ws.backward();
+    EXPECT_LT((Eigen::VectorXd(ws.time()) / static_cast<double>(n) - x).cwiseAbs().maxCoeff(), 1e-13 * x.cwiseAbs().maxCoeff()) << n;
+  }
+}
+
 TEST(Welch, WhiteNoiseLevelIsVarianceOverHalfTheSampleRate) {
   // Unit-RMS white noise (all lines up to Nyquist): one-sided PSD = sigma^2 / (fs/2).
   const double fs = 2000.0;
