@@ -48,15 +48,15 @@ const PlanPair& plansFor(Eigen::Index n, Layout layout) {
   double* in = fftw_alloc_real(static_cast<size_t>(n));
   fftw_complex* out = fftw_alloc_complex(static_cast<size_t>(n / 2 + 1));
   PlanPair p;
-  // FFTW picks SIMD kernels by CPU, which can change the last bit between machines;
-  // portable plans give up SIMD so that generated signals are bit-identical everywhere.
-  // Aligned plans run only on fftw_alloc'd arrays (RealFftWorkspace), like the ones planned on.
   if (layout == Layout::Aligned && fftw_import_wisdom_from_string(kShippedWisdom)) {
     // Wisdom only, never a measurement; then forgotten, so that no other plan uses it.
     p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_PATIENT | FFTW_WISDOM_ONLY);
     p.backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), out, in, FFTW_PATIENT | FFTW_WISDOM_ONLY);
     fftw_forget_wisdom();
   }
+  // FFTW picks SIMD kernels by CPU, which can change the last bit between machines;
+  // portable plans give up SIMD so that generated signals are bit-identical everywhere.
+  // Aligned plans run only on fftw_alloc'd arrays (RealFftWorkspace), like the ones planned on.
   const unsigned flags = FFTW_ESTIMATE | (layout == Layout::Aligned ? 0u : FFTW_UNALIGNED) |
                          (layout == Layout::Portable ? FFTW_NO_SIMD : 0u);
   if (!p.forward) p.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, flags);
@@ -132,6 +132,12 @@ Eigen::Index fastFftLength(Eigen::Index minimum) {
       while (m % p == 0) m /= p;
     if (m == 1) return n;
   }
+}
+
+Eigen::Index nextPowerOfTwo(Eigen::Index minimum) {
+  Eigen::Index n = 1;
+  while (n < minimum) n <<= 1;
+  return n;
 }
 
 }  // namespace spud::dsp

@@ -52,4 +52,7 @@ Eigen::VectorXd rfftFrequencies(Eigen::Index nfft, double fs);
 // Smallest n >= minimum of the form 2^a 3^b 5^c (fast FFTW lengths).
 Eigen::Index fastFftLength(Eigen::Index minimum);
 
+// Smallest power of two >= minimum (at least 1).
+Eigen::Index nextPowerOfTwo(Eigen::Index minimum);
+
 }  // namespace spud::dsp

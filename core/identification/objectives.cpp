@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "core/dsp/fft.h"
 #include "core/dsp/parzen.h"
@@ -19,12 +20,6 @@
 
 namespace spud::ident {
 namespace {
-
-Eigen::Index nextPow2(Eigen::Index n) {
-  Eigen::Index p = 1;
-  while (p < n) p <<= 1;
-  return p;
-}
 
 void checkOptions(const ObjectiveOptions& o, double fs, const std::string& where) {
   if (!(o.bandLowHz >= 0.0 && o.bandHighHz > o.bandLowHz))
@@ -152,7 +147,7 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   checkOptions(opt, rec.sampleRate, rec.label);
   const double fs = rec.sampleRate;
   const Eigen::Index n = opt.samples;
-  nfft_ = nextPow2(2 * n);  // zero padding >= the record: linear, not circular, convolution
+  nfft_ = dsp::nextPowerOfTwo(2 * n);  // zero padding >= the record: linear, not circular, convolution
   first_ = static_cast<Eigen::Index>(std::llround(opt.skipSeconds * fs));
   last_ = n - static_cast<Eigen::Index>(std::llround(opt.endTrimSeconds * fs));
   if (last_ - first_ < 16)
@@ -202,7 +197,7 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
       noiseIn_ = N.leftCols(3);
       noiseOut_ = N.rightCols(no);
       noiseRef_ = N.rightCols(no).colwise().mean().transpose();
-      measuredSpectrum_ = measuredBand;
+      measuredSpectrum_ = std::move(measuredBand);
     }
   }
 }

@@ -37,8 +37,7 @@ Eigen::VectorXd addWhiteNoise(Eigen::MatrixXd& y, double percent, Rng& rng) {
 // not circular, convolution), DC removed; samples pre .. pre + samples - 1 of them.
 Eigen::MatrixXd responses(const ModalTransfer& H, Eigen::Index outputs, const Eigen::MatrixXd& loads, double fs, Eigen::Index pre,
                           Eigen::Index samples) {
-  Eigen::Index nfft = 1;
-  while (nfft < 2 * loads.cols()) nfft <<= 1;
+  const Eigen::Index nfft = dsp::nextPowerOfTwo(2 * loads.cols());
   Eigen::MatrixXcd F(loads.rows(), nfft / 2 + 1);
   for (Eigen::Index j = 0; j < loads.rows(); ++j) F.row(j) = dsp::rfft(loads.row(j).transpose(), nfft).transpose();
   Eigen::MatrixXcd Y = Eigen::MatrixXcd::Zero(outputs, F.cols());

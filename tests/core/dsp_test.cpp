@@ -49,6 +49,13 @@ TEST(Fft, WorkspaceTransformsEqualThePlainOnesAtEveryPlanSource) {
   }
 }
 
+TEST(Fft, NextPowerOfTwoIsTheSmallestNotBelowTheMinimum) {
+  EXPECT_EQ(dsp::nextPowerOfTwo(0), 1);
+  EXPECT_EQ(dsp::nextPowerOfTwo(1), 1);
+  EXPECT_EQ(dsp::nextPowerOfTwo(8192), 8192);
+  EXPECT_EQ(dsp::nextPowerOfTwo(8193), 16384);
+}
+
 TEST(Welch, WhiteNoiseLevelIsVarianceOverHalfTheSampleRate) {
   // Unit-RMS white noise (all lines up to Nyquist): one-sided PSD = sigma^2 / (fs/2).
   const double fs = 2000.0;
