@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     }
   }
   const PrototypeSubstructure2 proto;
-  const ReducedSubstructure reduced(proto.model, 0, PrototypeSubstructure2::kInterfaceHeight, proto.internal);
+  const ReducedSubstructure reduced = proto.reduced();
   const SubstructureParameters& truth = proto.truth;
   std::printf("substructure 2: %zu internal accelerometers, truth kr %.4g N m/rad, alpha %.4g 1/s, beta %.4g s\n", proto.internal.size(),
               truth.supportKr, truth.alpha, truth.beta);

@@ -29,6 +29,8 @@ SubstructureRecord PrototypeSubstructure2::record(const WaveRecordOptions& o) co
   return synthesizeWaveRecord(model, matrices, hydro::franklinSea(), 0, kInterfaceHeight, internal, o);
 }
 
+ReducedSubstructure PrototypeSubstructure2::reduced() const { return ReducedSubstructure(model, 0, kInterfaceHeight, internal); }
+
 ObjectiveOptions prototypeObjectiveOptions() {
   ObjectiveOptions o;
   o.bandLowHz = 0.04;

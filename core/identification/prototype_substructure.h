@@ -8,6 +8,7 @@
 
 #include "core/analysis/response.h"
 #include "core/identification/objectives.h"
+#include "core/identification/reduced_substructure.h"
 #include "core/identification/synthetic_record.h"
 #include "core/model/builtin_rigs.h"
 
@@ -26,6 +27,8 @@ struct PrototypeSubstructure2 {
 
   // One JONSWAP realisation of the Franklin sea (synthesizeWaveRecord).
   SubstructureRecord record(const WaveRecordOptions& o) const;
+  // The identification's model of substructure 2 (windward leg below the interface).
+  ReducedSubstructure reduced() const;
 };
 
 // The study's objective settings: band 0.04-3 Hz (below the first fixed-interface mode,

@@ -33,7 +33,7 @@ TEST(WaveRecord, TheSubstructureModelFitsTheCompleteJackUpAtTheTrueFixity) {
   // the in-band residual at the truth is small, and a 5% change of kr shows, if weakly
   // (measured: the eq. 3.5 sum grows by 1.50 and 1.45 times; why 5% input noise matters).
   const PrototypeSubstructure2& p = proto();
-  const ReducedSubstructure reduced(p.model, 0, PrototypeSubstructure2::kInterfaceHeight, p.internal);
+  const ReducedSubstructure reduced = p.reduced();
   const SubstructureRecord rec = waveRecord(0.0);
   ASSERT_EQ(rec.internal.rows(), static_cast<Eigen::Index>(p.internal.size()));
   const TimeDomainObjective t(reduced, rec, prototypeObjectiveOptions());
@@ -53,7 +53,7 @@ TEST(WaveRecord, TheSubstructureModelFitsTheCompleteJackUpAtTheTrueFixity) {
 
 TEST(WaveRecord, TheAddedNoiseIsCarriedAndSwitchesTheNoiseWeightOn) {
   const PrototypeSubstructure2& p = proto();
-  const ReducedSubstructure reduced(p.model, 0, PrototypeSubstructure2::kInterfaceHeight, p.internal);
+  const ReducedSubstructure reduced = p.reduced();
   const SubstructureRecord clean = waveRecord(0.0), noisy = waveRecord(5.0);
   ASSERT_EQ(noisy.whiteNoiseRms.size(), 3 + noisy.internal.rows());
   for (Eigen::Index c = 0; c < noisy.whiteNoiseRms.size(); ++c) {
