@@ -306,7 +306,9 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   rep.supportKrBefore = baseAll.p.supportKr;
   // Per record: consistency of the fixity across the force signals.
   for (int r = 0; r < nrec; ++r) {
-    const FitResult one = fitDynamic(dyn, {r}, baseLayout, {}, {baseAll.p}, {});
+    std::vector<ident::SubstructureParameters> recordStarts{baseAll.p};
+    recordStarts.insert(recordStarts.end(), starts.begin(), starts.end());
+    const FitResult one = fitDynamic(dyn, {r}, baseLayout, {}, recordStarts, {});
     noteBaseline(one, "record " + std::to_string(r + 1));
     rep.recordKr.push_back(one.p.supportKr);
     rep.recordKrSe.push_back(one.krSe);
