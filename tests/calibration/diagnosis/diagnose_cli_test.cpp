@@ -33,11 +33,12 @@ const json& candidate(const json& d, const std::string& effect) {
   throw std::runtime_error("no candidate " + effect);
 }
 
-// A virtual-lab session of `effects` (a JSON object) at 5% noise: four 2 s shaker records
-// from force signals `shakerSeed`.. and one hammer hit, written under `dir`.
-fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed, int shakerSeed) {
+// A virtual-lab session of `effects` (a JSON object) at `noisePercent` noise: four 2 s
+// shaker records from force signals `shakerSeed`.. and one hammer hit, written under `dir`.
+fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed, int shakerSeed, double noisePercent = 5.0) {
   const fs::path cse = dir / "case.json";
-  std::ofstream(cse) << R"({"name": "diagnosis case", "seed": )" << seed << R"(, "noise_percent": 5, "scope": {"points": 4000},
+  std::ofstream(cse) << R"({"name": "diagnosis case", "seed": )" << seed << R"(, "noise_percent": )" << noisePercent
+                     << R"(, "scope": {"points": 4000},
     "shaker": {"records": 4, "seed": )" << shakerSeed << R"(}, "impact": {"records": 1}, "effects": )" << effects << "}";
   const test::CliRun g = test::runCli("vlab " + cse.string() + " --out " + (dir / "s").string() + " --truth " +
                                       (dir / "truth.json").string() + " --force");
@@ -86,6 +87,23 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   // Issue 8 asks for 3%; this 4-record, 2 s case gives 575 N m/rad (+4.5%): checked at
   // 6% so that a regression shows, the shortfall is reported, not hidden.
   EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.06 * kTruthSupportKr);
+  fs::remove_all(dir);
+}
+
+// The records' consistency check (issue 8: "scatter beyond the standard errors is itself a
+// gap signal") fits each record alone. With the gyro's low-pass missing from the model, a
+// single record's fixity has several minima; fitted only from the all-record answer, the
+// four records stopped next to it (482.7-484.1 N m/rad against standard errors of 14-22,
+// a scatter chi-square of 0.004 on 3 dof). From the baseline's starts too they spread over
+// 496-521 N m/rad (3.9). Below chi-square(3)'s 1% point (0.115) the check cannot see a gap.
+TEST(DiagnoseCli, EachRecordsFixityIsFittedFromTheBaselinesStartsNotOnlyFromTheAllRecordAnswer) {
+  const fs::path dir = test::processTempDir("diagnose-record-kr");
+  const fs::path session = vlabSession(
+      dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}})", 1, 1, 0.5);
+  const json d = diagnose(session.string() + " --folds 2 --effects channel_skew");
+  const json& scatter = d["baseline"]["support_kr_scatter"];
+  EXPECT_EQ(scatter["dof"].get<int>(), 3);
+  EXPECT_GT(scatter["chi2"].get<double>(), 0.115) << d["baseline"]["records_support_kr"].dump();
   fs::remove_all(dir);
 }
 
