@@ -78,6 +78,25 @@ void BM_TransferOnLines200to500(benchmark::State& state) {
 }
 BENCHMARK(BM_TransferOnLines200to500)->Unit(benchmark::kMicrosecond);
 
+// The time-domain objective's grid: every line of the zero-padded 8192-point record, from
+// df to Nyquist (TimeDomainObjective simulates on all of them before it cuts the record).
+void BM_TransferOnLinesTimeDomainGrid(benchmark::State& state) {
+  const Setup& s = setup();
+  const double df = 2000.0 / 8192.0;
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(4096, df, 4096 * df) * (2 * std::numbers::pi);
+  const PoleResidueTransfer t = s.reduced.poleResidue(s.p);
+  Eigen::MatrixXd re, im;
+  for (auto _ : state) {
+    transferOnLines(t, w, re, im);
+    benchmark::DoNotOptimize(re.data());
+  }
+  const TransferSplit split = transferSplit(t, w.maxCoeff());
+  state.counters["modes"] = static_cast<double>(t.lambda.size());
+  state.counters["exact"] = static_cast<double>(split.exactModes);
+  state.counters["terms"] = static_cast<double>(split.seriesTerms);
+}
+BENCHMARK(BM_TransferOnLinesTimeDomainGrid)->Unit(benchmark::kMicrosecond);
+
 void BM_TimeDomainFitness(benchmark::State& state) {
   const Setup& s = setup();
   const TimeDomainObjective obj(s.reduced, s.record, ObjectiveOptions{});
