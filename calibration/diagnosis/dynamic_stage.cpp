@@ -14,7 +14,9 @@ namespace spud::diag::detail {
 class DynamicFit {
  public:
   DynamicFit(const Dynamic& d, std::vector<int> recs, Layout layout, const std::vector<Applied>& fixed)
-      : d_(d), recs_(std::move(recs)), layout_(std::move(layout)), fixed_(fixed) {}
+      : d_(d), recs_(std::move(recs)), layout_(std::move(layout)), fixed_(fixed) {
+    for (const Candidate* c : layout_.effects) noiseWeighted_ |= c->scalesInputNoise;
+  }
 
   void unpack(const double* x, ident::SubstructureParameters& p, std::vector<Applied>& fx) const {
     // Clamped: numerical differentiation steps just across a bound (alpha = 0).
@@ -31,22 +33,26 @@ class DynamicFit {
     }
   }
 
-  // Whitened IV residuals: S_rf over the fit band, weighted by the noise floor at the start.
+  // Whitened IV residuals: S_rf over the fit band, weighted by the noise floor at the start
+  // (chi-square terms: what the stages, BIC and the standard errors use). The fit itself
+  // weighs them so while `liveNoise_` is false; see run().
   bool residuals(const double* x, double* out) const {
     ident::SubstructureParameters p;
     std::vector<Applied> fx;
     unpack(x, p, fx);
     try {
       std::shared_ptr<ident::ReducedSubstructure> keep;
-      const DynamicPrediction pred = d_.prediction(fx, p, keep);
+      DynamicPrediction pred = d_.prediction(fx, p, keep);
+      pred.predictNoise = liveNoise_;
       long n = 0;
       for (size_t r = 0; r < recs_.size(); ++r) {
         const ResidualSpectra s = d_.records[static_cast<size_t>(recs_[r])].spectra(pred, d_.lo, d_.hi);
         const Eigen::MatrixXd& w = weights_[r];
         for (Eigen::Index j = 0; j < s.Srf.rows(); ++j)
           for (Eigen::Index i = 0; i < s.Srf.cols(); ++i) {
-            out[n++] = s.Srf(j, i).real() * w(j, i);
-            out[n++] = s.Srf(j, i).imag() * w(j, i);
+            const double wi = liveNoise_ ? 1.0 / std::sqrt(std::max(s.Snn(j, i) * s.Sff[i] / s.nEff, 1e-300)) : w(j, i);
+            out[n++] = s.Srf(j, i).real() * wi;
+            out[n++] = s.Srf(j, i).imag() * wi;
           }
       }
       return true;
@@ -107,12 +113,30 @@ class DynamicFit {
     opt.max_num_line_search_step_size_iterations = 0;
     opt.logging_type = ceres::SILENT;
     ceres::Solver::Summary sum;
+    // E|S_rf|^2 = |E S_rf|^2 + Var(S_rf): with fixed weights the second part still depends
+    // on the model through the noise it passes from the inputs, and minimising it draws the
+    // fit to models that pass less. An effect that divides an input by its gain (a gyro's
+    // low-pass) makes that part move with its own value: fixed weights left the low-pass
+    // 12-14% low and the fixity 7-16% high at 5% noise (docs/studies/
+    // sensor-dynamics-bias-session15.md). Such fits weigh each term by its noise predicted
+    // at the current model (ResidualSpectra::Snn), so that every term's noise part is one
+    // whatever the model: the sample maximum-likelihood weighting of errors-in-variables
+    // frequency-domain identification. Not for the others: with the model wrong (the
+    // baseline without the effect) that weighting can trade fit for passed noise, which
+    // moved the baseline's fixity by up to 30% and broke a null case.
+    liveNoise_ = noiseWeighted_;
     ceres::Solve(opt, &problem, &sum);
+    liveNoise_ = false;
     FitResult fr;
     std::vector<Applied> fx;
     unpack(x0.data(), fr.p, fx);
     for (size_t e = 0; e < layout_.effects.size(); ++e) fr.effectValues.push_back(fx[fixed_.size() + e].value);
-    fr.chi2 = 2.0 * sum.final_cost;
+    if (noiseWeighted_) {  // the chi-square of the start's weights, as for every other fit
+      Eigen::VectorXd r(count_);
+      fr.chi2 = residuals(x0.data(), r.data()) ? r.squaredNorm() : 2.0 * sum.final_cost;
+    } else {
+      fr.chi2 = 2.0 * sum.final_cost;
+    }
     fr.residuals = count_;
     fr.ok = sum.IsSolutionUsable();
     fr.converged = fr.ok && sum.termination_type == ceres::CONVERGENCE;
@@ -155,6 +179,8 @@ class DynamicFit {
   std::vector<Applied> fixed_;
   std::vector<Eigen::MatrixXd> weights_;
   long count_ = 0;
+  bool noiseWeighted_ = false;      // a fitted effect scales an input's noise (Candidate::scalesInputNoise)
+  mutable bool liveNoise_ = false;  // residuals() weighs by the predicted noise (during the solve)
 };
 
 std::vector<double> startVector(const Dynamic& d, const Layout& l, const ident::SubstructureParameters& p,

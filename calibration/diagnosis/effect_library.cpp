@@ -73,7 +73,7 @@ Library candidateLibrary(const Session& s, const std::string& wanted) {
       lib.candidates.push_back({"channel_skew", c.channel, "delay", "s", 0.0, -1e-3, 1e-3, false, {S::Dynamic}, false, false});
     const bool gyro = c.quantity == "angular_velocity" || c.quantity == "angular_acceleration";
     if (want.count("sensor_dynamics") && gyro)
-      lib.candidates.push_back({"sensor_dynamics", c.channel, "gyro_lowpass_hz", "Hz", 3000.0, 100.0, 20000.0, true, {S::Dynamic}, false, false});
+      lib.candidates.push_back({"sensor_dynamics", c.channel, "gyro_lowpass_hz", "Hz", 3000.0, 100.0, 20000.0, true, {S::Dynamic}, false, false, true});
     const double ifaceH = s.identification->substructure.interfaceHeight;
     if (want.count("sensor_position") && c.quantity == "acceleration_x" && c.at.height < ifaceH - 1e-9)
       lib.candidates.push_back({"sensor_position", c.channel, "offset", "m", 0.0, -0.03, 0.03, false, {S::Dynamic}, false, true});

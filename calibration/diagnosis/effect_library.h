@@ -29,6 +29,10 @@ struct Candidate {
   bool pinsSupportKr = false;    // in series with support_kr: the dynamic data see only the
                                  // series value, so support_kr is held at its static value
   bool changesSubstructure = false;  // the reduced substructure must be rebuilt per value
+  // Its gain changes an interface input's magnitude, so the noise that input passes into
+  // the residual depends on its value: the shaker fit weighs each term by its predicted
+  // noise at the current value (dynamic_stage.cpp).
+  bool scalesInputNoise = false;
   bool affects(Stage s) const;
   std::string name() const { return channel.empty() ? effect : effect + "(" + channel + ")"; }
 };

@@ -1,6 +1,7 @@
 #include "calibration/diagnosis/instrument_residual.h"
 
 #include <cmath>
+#include <algorithm>
 #include <memory>
 #include <numbers>
 
@@ -14,6 +15,7 @@ using C = std::complex<double>;
 InstrumentResidual::InstrumentResidual(const ident::SubstructureRecord& rec, const ResidualOptions& o) {
   label_ = rec.label;
   fs_ = rec.sampleRate;
+  gyroDifferentiated_ = rec.gyroDifferentiated;
   n_ = rec.interface.cols();
   if (rec.force.size() != n_)
     throw InputError("shaker record " + rec.label,
@@ -41,28 +43,63 @@ InstrumentResidual::InstrumentResidual(const ident::SubstructureRecord& rec, con
     F_.col(static_cast<Eigen::Index>(s)) = dsp::rfft(rec.force.segment(starts_[s], W).cwiseProduct(window_), W);
 }
 
-std::shared_ptr<const Eigen::MatrixXcd> InstrumentResidual::measuredSegments(Eigen::Index k0, Eigen::Index k1) const {
-  std::lock_guard<std::mutex> lock(*cacheMutex_);
-  auto& slot = measuredCache_[{k0, k1}];
-  if (slot) return slot;
-  const Eigen::Index L = nfft_ / 2 + 1, W = window_.size(), J = Y_.rows();
-  auto ys = std::make_shared<Eigen::MatrixXcd>(W / 2 + 1, static_cast<Eigen::Index>(starts_.size()) * J);
-  Eigen::VectorXcd Yb(L);
-  for (Eigen::Index j = 0; j < J; ++j) {
-    Yb.setZero();
-    Yb.segment(k0, k1 - k0 + 1) = Y_.row(j).segment(k0, k1 - k0 + 1).transpose();
-    const Eigen::VectorXd y = dsp::irfft(Yb, nfft_).head(n_);
-    for (size_t s = 0; s < starts_.size(); ++s)
-      ys->col(static_cast<Eigen::Index>(s * static_cast<size_t>(J)) + j) = dsp::rfft(y.segment(starts_[s], W).cwiseProduct(window_), W);
+std::vector<Eigen::Index> InstrumentResidual::welchLines(double loHz, double hiHz) const {
+  const Eigen::Index W = window_.size();
+  const double dfw = fs_ / static_cast<double>(W);
+  const bool limited = loHz > 0.0 || hiHz < fs_ / 2.0;
+  std::vector<Eigen::Index> lines;
+  for (Eigen::Index q = 1; q < W / 2; ++q) {
+    const double f = dfw * static_cast<double>(q);
+    if (!limited || (f >= loHz + dfw && f <= hiHz - dfw)) lines.push_back(q);
   }
-  slot = ys;
+  return lines;
+}
+
+std::shared_ptr<const InstrumentResidual::Band> InstrumentResidual::band(Eigen::Index k0, Eigen::Index k1,
+                                                                         const std::vector<Eigen::Index>& lines) const {
+  std::lock_guard<std::mutex> lock(*cacheMutex_);
+  auto& slot = bandCache_[{k0, k1}];
+  if (slot) return slot;
+  const Eigen::Index L = nfft_ / 2 + 1, W = window_.size(), J = Y_.rows(), S = static_cast<Eigen::Index>(starts_.size());
+  auto b = std::make_shared<Band>();
+  b->outputSegments.resize(W / 2 + 1, S * J);
+  b->noiseLevel.resize(3 + J);
+  const double dfw = fs_ / static_cast<double>(W), nEff = averages();
+  const auto nl = static_cast<Eigen::Index>(lines.size());
+  Eigen::VectorXcd Xb(L), XS(W / 2 + 1);
+  std::vector<double> perShape(lines.size());
+  for (Eigen::Index c = 0; c < 3 + J; ++c) {
+    Xb.setZero();
+    Xb.segment(k0, k1 - k0 + 1) = (c < 3 ? A_.row(c) : Y_.row(c - 3)).segment(k0, k1 - k0 + 1).transpose();
+    const Eigen::VectorXd x = dsp::irfft(Xb, nfft_).head(n_);
+    Eigen::VectorXd Sxx = Eigen::VectorXd::Zero(nl), Sff = Eigen::VectorXd::Zero(nl);
+    Eigen::VectorXcd Sxf = Eigen::VectorXcd::Zero(nl);
+    for (Eigen::Index s = 0; s < S; ++s) {
+      XS = dsp::rfft(x.segment(starts_[static_cast<size_t>(s)], W).cwiseProduct(window_), W);
+      if (c >= 3) b->outputSegments.col(s * J + (c - 3)) = XS;
+      for (Eigen::Index i = 0; i < nl; ++i) {
+        const C X = XS[lines[static_cast<size_t>(i)]], F = F_(lines[static_cast<size_t>(i)], s);
+        Sxx[i] += std::norm(X);
+        Sxf[i] += X * std::conj(F);
+        Sff[i] += std::norm(F);
+      }
+    }
+    for (Eigen::Index i = 0; i < nl; ++i) {
+      const double incoherent = std::max(Sxx[i] - std::norm(Sxf[i]) / std::max(Sff[i], 1e-300), 0.0);
+      // The incoherent part of n averages lacks 1/n of the noise: the fitted coherence.
+      perShape[static_cast<size_t>(i)] = scale_ * incoherent * nEff / std::max(nEff - 1.0, 1.0) /
+                                         noiseShape(c, 2.0 * std::numbers::pi * dfw * static_cast<double>(lines[static_cast<size_t>(i)]));
+    }
+    std::nth_element(perShape.begin(), perShape.begin() + static_cast<std::ptrdiff_t>(perShape.size() / 2), perShape.end());
+    b->noiseLevel[c] = perShape.empty() ? 0.0 : perShape[perShape.size() / 2];
+  }
+  slot = b;
   return slot;
 }
 
 ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double loHz, double hiHz) const {
   const Eigen::Index L = nfft_ / 2 + 1, W = window_.size();
   const double df = fs_ / static_cast<double>(nfft_), dfw = fs_ / static_cast<double>(W);
-  const bool limited = loHz > 0.0 || hiHz < fs_ / 2.0;
   const Eigen::Index k0 = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil(loHz / df)));
   const Eigen::Index k1 = std::min<Eigen::Index>(L - 2, static_cast<Eigen::Index>(std::floor(hiHz / df)));
   Eigen::VectorXd omega(k1 - k0 + 1);
@@ -72,7 +109,9 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   const Eigen::Index J = Y_.rows();
   // Band-limited residual time series; the measured one's segment spectra depend on the
   // band only and come from the cache.
-  const std::shared_ptr<const Eigen::MatrixXcd> YS = measuredSegments(k0, k1);
+  const std::vector<Eigen::Index> lines = welchLines(loHz, hiHz);
+  const std::shared_ptr<const Band> measured = band(k0, k1, lines);
+  const Eigen::MatrixXcd* YS = &measured->outputSegments;
   Eigen::MatrixXd r(J, n_);
   Eigen::VectorXcd Rb(L);
   for (Eigen::Index j = 0; j < J; ++j) {
@@ -90,12 +129,6 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
     }
     r.row(j) = dsp::irfft(Rb, nfft_).head(n_).transpose();
   }
-  // Welch lines inside the band, one line clear of its edges when band-limited.
-  std::vector<Eigen::Index> lines;
-  for (Eigen::Index q = 1; q < W / 2; ++q) {
-    const double f = dfw * static_cast<double>(q);
-    if (!limited || (f >= loHz + dfw && f <= hiHz - dfw)) lines.push_back(q);
-  }
   const Eigen::Index nl = static_cast<Eigen::Index>(lines.size());
   ResidualSpectra out;
   out.freqHz.resize(nl);
@@ -106,6 +139,26 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   out.Sss = Eigen::MatrixXd::Zero(J, nl);
   out.Sff = Eigen::VectorXd::Zero(nl);
   for (Eigen::Index i = 0; i < nl; ++i) out.freqHz[i] = dfw * static_cast<double>(lines[static_cast<size_t>(i)]);
+  // The residual's noise PSD on each Welch line: |T g_y / g_c|^2 averaged over the fine
+  // lines within the line's noise bandwidth (1.5 bins for Hann), times each channel's level.
+  if (m.predictNoise) out.Snn = Eigen::MatrixXd::Zero(J, nl);
+  for (Eigen::Index i = 0; i < nl && m.predictNoise; ++i) {
+    const double w = 2.0 * std::numbers::pi * out.freqHz[i];
+    const Eigen::Index a = std::max(k0, static_cast<Eigen::Index>(std::ceil((out.freqHz[i] - 0.75 * dfw) / df)));
+    const Eigen::Index e = std::min(k1, static_cast<Eigen::Index>(std::floor((out.freqHz[i] + 0.75 * dfw) / df)));
+    for (Eigen::Index j = 0; j < J; ++j) {
+      double passed = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        double t2 = 0.0;
+        for (Eigen::Index k = a; k <= e; ++k) {
+          const C t(Tre(k - k0, j * 3 + c), Tim(k - k0, j * 3 + c));
+          t2 += std::norm(m.gain ? t * m.gain(3 + static_cast<int>(j), omega[k - k0]) / m.gain(c, omega[k - k0]) : t);
+        }
+        passed += t2 / static_cast<double>(std::max<Eigen::Index>(e - a + 1, 1)) * measured->noiseLevel[c] * noiseShape(c, w);
+      }
+      out.Snn(j, i) = measured->noiseLevel[3 + j] + passed;
+    }
+  }
   for (size_t s = 0; s < starts_.size(); ++s) {
     const Eigen::VectorXcd& F = F_.col(static_cast<Eigen::Index>(s));
     for (Eigen::Index i = 0; i < nl; ++i) out.Sff[i] += std::norm(F[lines[static_cast<size_t>(i)]]);
@@ -130,8 +183,7 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   out.Syy *= scale_;
   out.Sss *= scale_;
   out.Sff *= scale_;
-  // Hann at 50% overlap: adjacent segments correlate by 0.167 in the variance.
-  out.nEff = static_cast<double>(starts_.size()) / (1.0 + 2.0 * 0.167 * 0.167);
+  out.nEff = averages();
   return out;
 }
 

@@ -33,6 +33,7 @@ struct DynamicPrediction {
   const ident::ReducedSubstructure* model = nullptr;
   ident::SubstructureParameters parameters;
   std::function<std::complex<double>(int row, double omega)> gain;  // empty: 1
+  bool predictNoise = false;  // fill ResidualSpectra::Snn
 };
 
 // Welch spectra of the residual over a band (the residual is band-limited to it).
@@ -42,6 +43,10 @@ struct ResidualSpectra {
   Eigen::MatrixXcd Syf;    // measured output x instrument
   Eigen::MatrixXd Srr, Syy, Sss;  // residual, measured and simulated auto-PSD
   Eigen::VectorXd Sff;
+  // outputs x lines, when the prediction asks for it: the residual's noise PSD that the
+  // channels' own noise gives through the model, S_n,y + sum_c |T_c g_y / g_c|^2 S_n,c
+  // (each channel's level from band()).
+  Eigen::MatrixXd Snn;
   double nEff = 1.0;       // equivalent number of independent averages
 };
 
@@ -69,13 +74,28 @@ class InstrumentResidual {
 
  private:
 
-  // Windowed segment spectra of the measured outputs band-limited to lines k0..k1
-  // (W/2+1 x segments*outputs): the same for every model, so made once per band. The
-  // candidates' threads share the record, hence the lock.
-  std::shared_ptr<const Eigen::MatrixXcd> measuredSegments(Eigen::Index k0, Eigen::Index k1) const;
+  // What a band's spectra share for every model, made once per band: the windowed segment
+  // spectra of the measured outputs band-limited to lines k0..k1 (W/2+1 x
+  // segments*outputs), and each channel's noise level, the median over the band's Welch
+  // lines of its force-incoherent PSD, S_cc - |S_cf|^2 / S_ff, per unit of its shape
+  // (white; omega^2 for a differentiated gyro). Every channel is driven by the one force,
+  // so what is incoherent with it is noise; the median passes over the resonance's lines,
+  // where the Welch resolution makes signal look incoherent. The candidates' threads share
+  // the record, hence the lock.
+  struct Band {
+    Eigen::MatrixXcd outputSegments;
+    Eigen::VectorXd noiseLevel;  // interface 3, then outputs
+  };
+  std::shared_ptr<const Band> band(Eigen::Index k0, Eigen::Index k1, const std::vector<Eigen::Index>& lines) const;
+  // Welch lines inside [loHz, hiHz], one line clear of its edges when band-limited.
+  std::vector<Eigen::Index> welchLines(double loHz, double hiHz) const;
+  // Hann at 50% overlap: adjacent segments correlate by 0.167 in the variance.
+  double averages() const { return static_cast<double>(starts_.size()) / (1.0 + 2.0 * 0.167 * 0.167); }
+  double noiseShape(Eigen::Index channel, double omega) const { return channel == 2 && gyroDifferentiated_ ? omega * omega : 1.0; }
 
   std::string label_;
   double fs_ = 0.0;
+  bool gyroDifferentiated_ = false;
   Eigen::Index n_ = 0, nfft_ = 0, first_ = 0, last_ = 0;
   Eigen::MatrixXcd A_, Y_;           // record spectra (zero-padded)
   Eigen::VectorXd window_;
@@ -83,7 +103,7 @@ class InstrumentResidual {
   Eigen::MatrixXcd F_;                // instrument segment spectra: lines x segments
   double scale_ = 0.0;                // one-sided PSD scale
   std::unique_ptr<std::mutex> cacheMutex_ = std::make_unique<std::mutex>();  // held by pointer: records are moved into vectors
-  mutable std::map<std::pair<Eigen::Index, Eigen::Index>, std::shared_ptr<const Eigen::MatrixXcd>> measuredCache_;
+  mutable std::map<std::pair<Eigen::Index, Eigen::Index>, std::shared_ptr<const Band>> bandCache_;
 };
 
 }  // namespace spud::diag
