@@ -82,11 +82,11 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   EXPECT_TRUE(d["baseline"]["stages"]["dynamic"]["significant"].get<bool>());
   EXPECT_EQ(d["baseline"]["location"]["stage"], "dynamic");
   const json& c = candidate(d, "sensor_dynamics");
-  EXPECT_NEAR(c["parameters"]["gyro_lowpass_hz"].get<double>(), 800.0, 200.0);  // 702 Hz measured
+  // 779 Hz and 552 N m/rad measured. The fit weighs each term by the noise predicted at the
+  // current low-pass; with the start's weights it gave 694 Hz and 576 N m/rad (+4.8%).
+  EXPECT_NEAR(c["parameters"]["gyro_lowpass_hz"].get<double>(), 800.0, 0.25 * 800.0);
   EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
-  // Issue 8 asks for 3%; this 4-record, 2 s case gives 575 N m/rad (+4.5%): checked at
-  // 6% so that a regression shows, the shortfall is reported, not hidden.
-  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.06 * kTruthSupportKr);
+  EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
   fs::remove_all(dir);
 }
 
