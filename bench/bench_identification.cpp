@@ -58,13 +58,10 @@ void BM_PoleResidue(benchmark::State& state) {
 }
 BENCHMARK(BM_PoleResidue)->Unit(benchmark::kMicrosecond);
 
-// The per-line part of the pole-residue form on the same 2458 lines as BM_ReducedTransfer200to500:
-// the lowest modes divided exactly, the rest as one power series (counters exact, terms).
-void BM_TransferOnLines200to500(benchmark::State& state) {
+// The per-line part of the pole-residue form on the lines w (rad/s): the lowest modes
+// divided exactly, the rest as one power series (counters exact, terms).
+void timeTransferOnLines(benchmark::State& state, const Eigen::VectorXd& w) {
   const Setup& s = setup();
-  const double df = 2000.0 / 16384.0;
-  const Eigen::Index lines = static_cast<Eigen::Index>(300.0 / df) + 1;
-  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(lines, 200.0, 200.0 + (lines - 1) * df) * (2 * std::numbers::pi);
   const PoleResidueTransfer t = s.reduced.poleResidue(s.p);
   Eigen::MatrixXd re, im;
   for (auto _ : state) {
@@ -76,24 +73,20 @@ void BM_TransferOnLines200to500(benchmark::State& state) {
   state.counters["exact"] = static_cast<double>(split.exactModes);
   state.counters["terms"] = static_cast<double>(split.seriesTerms);
 }
+
+// The same 2458 lines as BM_ReducedTransfer200to500.
+void BM_TransferOnLines200to500(benchmark::State& state) {
+  const double df = 2000.0 / 16384.0;
+  const Eigen::Index lines = static_cast<Eigen::Index>(300.0 / df) + 1;
+  timeTransferOnLines(state, Eigen::VectorXd::LinSpaced(lines, 200.0, 200.0 + (lines - 1) * df) * (2 * std::numbers::pi));
+}
 BENCHMARK(BM_TransferOnLines200to500)->Unit(benchmark::kMicrosecond);
 
 // The time-domain objective's grid: every line of the zero-padded 8192-point record, from
 // df to Nyquist (TimeDomainObjective simulates on all of them before it cuts the record).
 void BM_TransferOnLinesTimeDomainGrid(benchmark::State& state) {
-  const Setup& s = setup();
   const double df = 2000.0 / 8192.0;
-  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(4096, df, 4096 * df) * (2 * std::numbers::pi);
-  const PoleResidueTransfer t = s.reduced.poleResidue(s.p);
-  Eigen::MatrixXd re, im;
-  for (auto _ : state) {
-    transferOnLines(t, w, re, im);
-    benchmark::DoNotOptimize(re.data());
-  }
-  const TransferSplit split = transferSplit(t, w.maxCoeff());
-  state.counters["modes"] = static_cast<double>(t.lambda.size());
-  state.counters["exact"] = static_cast<double>(split.exactModes);
-  state.counters["terms"] = static_cast<double>(split.seriesTerms);
+  timeTransferOnLines(state, Eigen::VectorXd::LinSpaced(4096, df, 4096 * df) * (2 * std::numbers::pi));
 }
 BENCHMARK(BM_TransferOnLinesTimeDomainGrid)->Unit(benchmark::kMicrosecond);
 
