@@ -17,6 +17,7 @@ Each case's session, truth file and whole diagnosis report (<case>.diagnosis.jso
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -82,7 +83,11 @@ def located(effect, loc):
     kind, what = LOCATION[effect]
     region = loc.get("region", "")
     if kind == "channel":
-        return loc["stage"] == "dynamic" and what in loc.get("channels", [])
+        # The map shows where the gap lies; for an interface input (the gyro) that is on
+        # the outputs it feeds, so the location also counts when the sensitivity patterns
+        # (explained_at: the candidates' patterns projected on the gap) name the channel.
+        named = re.search(r"\b" + what + r"'s\b", loc.get("explained_at", "")) is not None
+        return loc["stage"] == "dynamic" and (what in loc.get("channels", []) or named)
     if kind == "substructure":
         return loc["stage"] == "dynamic" or "substructure response disagrees too" in region
     if kind == "outside":
@@ -122,7 +127,15 @@ def main():
     a = ap.parse_args()
     if a.tables:
         with open(a.tables) as f:
-            print_tables(json.load(f))
+            rows = json.load(f)
+        # Scored again from the saved reports where they lie beside study.json, so that the
+        # tables follow this script's scoring of location.
+        for r in rows:
+            report = os.path.join(os.path.dirname(a.tables), r["case"] + ".diagnosis.json")
+            if os.path.exists(report) and r["true"] != "none" and "+" not in r["true"]:
+                with open(report) as f:
+                    r["located"] = located(r["true"], json.load(f)["baseline"]["location"])
+        print_tables(rows)
         return 0
     if not a.cli or not a.out:
         ap.error("--cli and --out are needed to run the study")
