@@ -1,7 +1,7 @@
 #include "calibration/diagnosis/instrument_residual.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <numbers>
 
@@ -141,22 +141,24 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   for (Eigen::Index i = 0; i < nl; ++i) out.freqHz[i] = dfw * static_cast<double>(lines[static_cast<size_t>(i)]);
   // The residual's noise PSD on each Welch line: |T g_y / g_c|^2 averaged over the fine
   // lines within the line's noise bandwidth (1.5 bins for Hann), times each channel's level.
-  if (m.predictNoise) out.Snn = Eigen::MatrixXd::Zero(J, nl);
-  for (Eigen::Index i = 0; i < nl && m.predictNoise; ++i) {
-    const double w = 2.0 * std::numbers::pi * out.freqHz[i];
-    const Eigen::Index a = std::max(k0, static_cast<Eigen::Index>(std::ceil((out.freqHz[i] - 0.75 * dfw) / df)));
-    const Eigen::Index e = std::min(k1, static_cast<Eigen::Index>(std::floor((out.freqHz[i] + 0.75 * dfw) / df)));
-    for (Eigen::Index j = 0; j < J; ++j) {
-      double passed = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        double t2 = 0.0;
-        for (Eigen::Index k = a; k <= e; ++k) {
-          const C t(Tre(k - k0, j * 3 + c), Tim(k - k0, j * 3 + c));
-          t2 += std::norm(m.gain ? t * m.gain(3 + static_cast<int>(j), omega[k - k0]) / m.gain(c, omega[k - k0]) : t);
+  if (m.predictNoise) {
+    out.Snn.resize(J, nl);
+    for (Eigen::Index i = 0; i < nl; ++i) {
+      const double w = 2.0 * std::numbers::pi * out.freqHz[i];
+      const Eigen::Index a = std::max(k0, static_cast<Eigen::Index>(std::ceil((out.freqHz[i] - 0.75 * dfw) / df)));
+      const Eigen::Index e = std::min(k1, static_cast<Eigen::Index>(std::floor((out.freqHz[i] + 0.75 * dfw) / df)));
+      for (Eigen::Index j = 0; j < J; ++j) {
+        double passed = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          double t2 = 0.0;
+          for (Eigen::Index k = a; k <= e; ++k) {
+            const C t(Tre(k - k0, j * 3 + c), Tim(k - k0, j * 3 + c));
+            t2 += std::norm(m.gain ? t * m.gain(3 + static_cast<int>(j), omega[k - k0]) / m.gain(c, omega[k - k0]) : t);
+          }
+          passed += t2 / static_cast<double>(std::max<Eigen::Index>(e - a + 1, 1)) * measured->noiseLevel[c] * noiseShape(c, w);
         }
-        passed += t2 / static_cast<double>(std::max<Eigen::Index>(e - a + 1, 1)) * measured->noiseLevel[c] * noiseShape(c, w);
+        out.Snn(j, i) = measured->noiseLevel[3 + j] + passed;
       }
-      out.Snn(j, i) = measured->noiseLevel[3 + j] + passed;
     }
   }
   for (size_t s = 0; s < starts_.size(); ++s) {
