@@ -112,19 +112,26 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   const std::vector<Eigen::Index> lines = welchLines(loHz, hiHz);
   const std::shared_ptr<const Band> measured = band(k0, k1, lines);
   const Eigen::MatrixXcd* YS = &measured->outputSegments;
+  // Each channel's gain on every line, once: per output the residual and the predicted
+  // noise use it for every input (calling the gain there cost the diagnosis 15%).
+  Eigen::MatrixXcd gain;  // (3 + outputs) x lines; empty: every gain 1
+  if (m.gain) {
+    gain.resize(3 + J, k1 - k0 + 1);
+    for (Eigen::Index k = 0; k < gain.cols(); ++k)
+      for (Eigen::Index c = 0; c < gain.rows(); ++c) gain(c, k) = m.gain(static_cast<int>(c), omega[k]);
+  }
   Eigen::MatrixXd r(J, n_);
   Eigen::VectorXcd Rb(L);
   for (Eigen::Index j = 0; j < J; ++j) {
     Rb.setZero();
     for (Eigen::Index k = k0; k <= k1; ++k) {
-      const double w = omega[k - k0];
       const Eigen::Index line = k - k0;
       C sim = 0.0;
       for (int c = 0; c < 3; ++c) {
         const C t(Tre(line, j * 3 + c), Tim(line, j * 3 + c));
-        sim += m.gain ? t * A_(c, k) / m.gain(c, w) : t * A_(c, k);
+        sim += gain.size() ? t * A_(c, k) / gain(c, line) : t * A_(c, k);
       }
-      if (m.gain) sim *= m.gain(3 + static_cast<int>(j), w);
+      if (gain.size()) sim *= gain(3 + j, line);
       Rb[k] = Y_(j, k) - sim;
     }
     r.row(j) = dsp::irfft(Rb, nfft_).head(n_).transpose();
@@ -153,7 +160,7 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
           double t2 = 0.0;
           for (Eigen::Index k = a; k <= e; ++k) {
             const C t(Tre(k - k0, j * 3 + c), Tim(k - k0, j * 3 + c));
-            t2 += std::norm(m.gain ? t * m.gain(3 + static_cast<int>(j), omega[k - k0]) / m.gain(c, omega[k - k0]) : t);
+            t2 += std::norm(gain.size() ? t * gain(3 + j, k - k0) / gain(c, k - k0) : t);
           }
           passed += t2 / static_cast<double>(std::max<Eigen::Index>(e - a + 1, 1)) * measured->noiseLevel[c] * noiseShape(c, w);
         }
