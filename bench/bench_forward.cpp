@@ -125,4 +125,16 @@ void BM_NaturalFrequenciesCompleteModel(benchmark::State& state) {
 }
 BENCHMARK(BM_NaturalFrequenciesCompleteModel)->Unit(benchmark::kMillisecond);
 
+// The same eigenvalues with the shapes of four modes (the diagnosis's impact stage follows
+// the modes near its peaks by shape): each by inverse iteration on the tridiagonal form.
+void BM_SelectedModesCompleteModel(benchmark::State& state) {
+  const LowerLeg& l = leg();
+  for (auto _ : state) {
+    SelectedModes r = selectedModes(l.model, [](const Eigen::VectorXd&) { return std::vector<Eigen::Index>{0, 1, 2, 3}; });
+    benchmark::DoNotOptimize(r.phi.data());
+  }
+  state.counters["dofs"] = static_cast<double>(l.model.dofCount());
+}
+BENCHMARK(BM_SelectedModesCompleteModel)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -2,10 +2,13 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/model/frame_model.h"
 #include "core/util/error.h"
@@ -52,6 +55,42 @@ std::optional<Eigen::VectorXd> eigenvaluesOfRegularModel(const Eigen::MatrixXd& 
   const Eigen::VectorXd& lambda = es.eigenvalues();
   if (mechanismOrBuckled(lambda, K)) return std::nullopt;
   return lambda;
+}
+
+// Solves (T - mu I) x = b in place for the symmetric tridiagonal T (diagonal d,
+// subdiagonal e) by Gaussian elimination with partial pivoting (LAPACK's dgttrf and
+// dgtts2). A zero pivot, which mu at an eigenvalue can give, is replaced by a tiny one:
+// inverse iteration wants the near-singular solve.
+void solveShiftedTridiagonal(const Eigen::VectorXd& d, const Eigen::VectorXd& e, double mu, Eigen::VectorXd& b) {
+  const Eigen::Index n = d.size();
+  Eigen::VectorXd dd = d.array() - mu, dl = e, du = e, du2 = Eigen::VectorXd::Zero(std::max<Eigen::Index>(n - 2, 0));
+  std::vector<char> swapped(static_cast<size_t>(n), 0);
+  const double tiny = std::numeric_limits<double>::epsilon() * std::max(1.0, d.cwiseAbs().maxCoeff() + 2.0 * e.cwiseAbs().maxCoeff());
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    if (std::abs(dd[i]) >= std::abs(dl[i])) {
+      if (dd[i] == 0.0) dd[i] = tiny;
+      const double f = dl[i] / dd[i];
+      dl[i] = f;
+      dd[i + 1] -= f * du[i];
+    } else {
+      const double f = dd[i] / dl[i];
+      dd[i] = dl[i];
+      dl[i] = f;
+      const double t = du[i];
+      du[i] = dd[i + 1];
+      dd[i + 1] = t - f * dd[i + 1];
+      if (i + 2 < n) du2[i] = du[i + 1], du[i + 1] = -f * du[i + 1];
+      swapped[static_cast<size_t>(i)] = 1;
+    }
+  }
+  if (dd[n - 1] == 0.0) dd[n - 1] = tiny;
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    if (swapped[static_cast<size_t>(i)]) std::swap(b[i], b[i + 1]);
+    b[i + 1] -= dl[i] * b[i];
+  }
+  b[n - 1] /= dd[n - 1];
+  if (n > 1) b[n - 2] = (b[n - 2] - du[n - 2] * b[n - 1]) / dd[n - 2];
+  for (Eigen::Index i = n - 3; i >= 0; --i) b[i] = (b[i] - du[i] * b[i + 1] - du2[i] * b[i + 2]) / dd[i];
 }
 
 }  // namespace
@@ -108,6 +147,58 @@ ModalResult modalAnalysis(const FrameModel& model) {
 Eigen::VectorXd naturalFrequencies(const FrameModel& model) {
   if (const auto lambda = eigenvaluesOfRegularModel(model.K(), model.M())) return lambda->cwiseSqrt();
   return modalAnalysis(model).omega;  // throws what is wrong
+}
+
+SelectedModes selectedModes(const FrameModel& model, const std::function<std::vector<Eigen::Index>(const Eigen::VectorXd& omega)>& pick) {
+  const Eigen::MatrixXd &K = model.K(), &M = model.M();
+  const Eigen::Index n = K.rows();
+  // modalAnalysis says what is wrong with a model this solve cannot take.
+  const auto fail = [&] {
+    modalAnalysis(model);
+    throw NumericalError("the eigenvalue solver did not converge");
+  };
+  if (n == 0 || !K.allFinite() || !M.allFinite()) fail();
+  // GeneralizedSelfAdjointEigenSolver's steps without its vectors, so that the eigenvalues
+  // are naturalFrequencies's bit for bit: C = L^-1 K L^-T with M = L L^T, scaled to
+  // [-1, 1], reduced to tridiagonal T = Q^T C Q, and T's eigenvalues.
+  const Eigen::LLT<Eigen::MatrixXd> cholM(M);
+  if (cholM.info() != Eigen::Success) fail();
+  Eigen::MatrixXd C = K.selfadjointView<Eigen::Lower>();
+  cholM.matrixL().solveInPlace<Eigen::OnTheLeft>(C);
+  cholM.matrixU().solveInPlace<Eigen::OnTheRight>(C);
+  Eigen::MatrixXd lower = C.triangularView<Eigen::Lower>();
+  double scale = lower.cwiseAbs().maxCoeff();
+  if (scale == 0.0) scale = 1.0;
+  lower.triangularView<Eigen::Lower>() /= scale;
+  const Eigen::Tridiagonalization<Eigen::MatrixXd> tri(lower);
+  const Eigen::VectorXd d = tri.diagonal(), e = tri.subDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+  es.computeFromTridiagonal(d, e, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) fail();
+  const Eigen::VectorXd lambda = es.eigenvalues() * scale;
+  if (mechanismOrBuckled(lambda, K)) fail();
+
+  SelectedModes out;
+  out.omega = lambda.cwiseSqrt();
+  out.selected = pick(out.omega);
+  std::sort(out.selected.begin(), out.selected.end());
+  out.selected.erase(std::unique(out.selected.begin(), out.selected.end()), out.selected.end());
+  if (!out.selected.empty() && (out.selected.front() < 0 || out.selected.back() >= n)) throw std::out_of_range("selectedModes: a mode index beyond the model's modes");
+  out.phi.resize(n, static_cast<Eigen::Index>(out.selected.size()));
+  for (size_t j = 0; j < out.selected.size(); ++j) {
+    // Two steps of inverse iteration at the eigenvalue: the first already leaves only the
+    // mode and its nearest neighbours' rounding, the second removes that.
+    const double mu = lambda[out.selected[j]] / scale;
+    Eigen::VectorXd z = Eigen::VectorXd::Ones(n);
+    for (int step = 0; step < 2; ++step) {
+      solveShiftedTridiagonal(d, e, mu, z);
+      z.normalize();
+    }
+    Eigen::VectorXd y = tri.matrixQ() * z;
+    cholM.matrixU().solveInPlace(y);  // phi = L^-T y: unit y gives phi^T M phi = 1
+    out.phi.col(static_cast<Eigen::Index>(j)) = y;
+  }
+  return out;
 }
 
 }  // namespace spud

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace spud {
 
@@ -27,5 +28,18 @@ ModalResult modalAnalysis(const FrameModel& model);
 // modalAnalysis(model).omega at two fifths of the cost (BM_NaturalFrequenciesCompleteModel).
 // The same checks and messages.
 Eigen::VectorXd naturalFrequencies(const FrameModel& model);
+
+// The natural frequencies (rad/s, ascending: naturalFrequencies's, bit for bit) and the
+// shapes of the modes `pick` chooses from them (mode indices), for fits that follow a few
+// modes by their shapes. Each shape comes from inverse iteration on the eigenproblem's
+// tridiagonal form, O(n^2) per mode instead of O(n^3) for all of them; phi's columns are
+// mass-normalised (sign arbitrary), one per entry of `selected` (ascending mode indices).
+// The same checks and messages as modalAnalysis.
+struct SelectedModes {
+  Eigen::VectorXd omega;
+  std::vector<Eigen::Index> selected;
+  Eigen::MatrixXd phi;
+};
+SelectedModes selectedModes(const FrameModel& model, const std::function<std::vector<Eigen::Index>(const Eigen::VectorXd& omega)>& pick);
 
 }  // namespace spud

@@ -113,11 +113,36 @@ TEST(RigInput, NaturalFrequenciesAloneAreModalAnalysisFrequenciesBitForBit) {
   }
 }
 
+TEST(RigInput, SelectedModeShapesAreModalAnalysisShapes) {
+  // The inverse iteration's shapes against the full solver's, with the frequencies bit for
+  // bit. The translational support springs of the diagnosis's mode-pairing case put the
+  // fore and aft legs' first bending modes close together (237.7 and 241.2 Hz there).
+  RigSpec soft = labRig1to210();
+  soft.legs.at(0).support.kx = 182813.0;
+  soft.legs.at(1).support.kx = 2.0 * 182813.0;
+  for (const RigSpec& r : {labRig1to210(), soft}) {
+    const FrameModel m = buildFrameModel(r);
+    const ModalResult all = modalAnalysis(m);
+    const SelectedModes some = selectedModes(m, [](const Eigen::VectorXd& omega) {
+      std::vector<Eigen::Index> k{0, 1, 2, 3, 7, omega.size() - 1};
+      return k;
+    });
+    EXPECT_EQ(some.omega, all.omega);
+    ASSERT_EQ(some.selected, (std::vector<Eigen::Index>{0, 1, 2, 3, 7, all.omega.size() - 1}));
+    for (size_t j = 0; j < some.selected.size(); ++j) {
+      const Eigen::VectorXd a = all.phi.col(some.selected[j]), b = some.phi.col(static_cast<Eigen::Index>(j));
+      EXPECT_NEAR(std::abs(a.dot(m.M() * b)), 1.0, 1e-9) << "mode " << some.selected[j] + 1;  // both mass-normalised
+      EXPECT_NEAR(b.dot(m.M() * b), 1.0, 1e-9);
+    }
+  }
+}
+
 TEST(RigInput, FreeStructureIsAMechanismNotANaN) {
   RigSpec r = labRig1to210();
   for (LegSpec& l : r.legs) l.support = {0.0, 0.0, 0.0, "free"};
   for (const auto& solve : std::vector<std::function<void(const FrameModel&)>>{
-           [](const FrameModel& m) { modalAnalysis(m); }, [](const FrameModel& m) { naturalFrequencies(m); }}) {
+           [](const FrameModel& m) { modalAnalysis(m); }, [](const FrameModel& m) { naturalFrequencies(m); },
+           [](const FrameModel& m) { selectedModes(m, [](const Eigen::VectorXd&) { return std::vector<Eigen::Index>{0}; }); }}) {
     try {
       solve(buildFrameModel(r));
       FAIL() << "a free structure must be refused";
