@@ -177,7 +177,28 @@ struct StageData {
   // session's mesh is halved. Added in quadrature to the impact uncertainty, so that a
   // model right to its mesh is at the noise floor (the impact peaks are known to 1e-4).
   Eigen::VectorXd frequencyModelError;
+  // Per measured frequency, the shape of the model mode it is paired with at the session's
+  // rig (nearest in frequency there), sampled at shapeStations (mode_pairing.cpp): at any
+  // other rig the peak is compared with the mode of that shape.
+  std::vector<Location> shapeStations;
+  std::vector<Eigen::VectorXd> peakShapes;
 };
+
+// A rig's natural frequencies and the shapes of the modes that peaks at peaksHz can be
+// paired with, sampled at stations (u and v at each, rows 2i and 2i + 1).
+struct SampledModes {
+  Eigen::VectorXd frequencyHz;          // every mode, ascending
+  std::vector<Eigen::Index> selected;   // the modes with a shape
+  Eigen::MatrixXd shapes;               // one column per selected mode
+};
+std::vector<Location> shapeStations(const RigSpec& rig);
+SampledModes sampledModes(const RigSpec& rig, const std::vector<Location>& stations, const std::vector<double>& peaksHz);
+// Pairs each of d.frequencies with the session rig's mode nearest in frequency and keeps
+// that mode's sampled shape (d.shapeStations, d.peakShapes).
+void pairPeaksWithModes(StageData& d, const RigSpec& sessionRig);
+// The mode (an index into sm.frequencyHz) most like `reference` by the modal assurance
+// criterion, among those within an octave of the peak (or the nearest mode).
+Eigen::Index pairedMode(const SampledModes& sm, const Eigen::VectorXd& reference, double peakHz);
 
 StageData stageData(const Session& s, std::vector<std::string>& notes);
 bool hasData(Stage st, const StageData& d);

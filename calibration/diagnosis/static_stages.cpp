@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
@@ -87,15 +89,19 @@ StageResiduals staticResiduals(const RigSpec& rig, const StageData& d) {
 StageResiduals impactResiduals(const RigSpec& rig, const StageData& d) {
   StageResiduals out;
   if (d.frequencies.empty()) return out;
-  const Eigen::VectorXd f = cal::naturalFrequenciesHz(rig);
-  // Every measured peak against the model mode nearest to it, however far: leaving out a
-  // peak that no mode is near would make the stage's chi-square jump where a mode moves
-  // out of reach, and a fit would push modes away from the peaks to drop them (a soft
-  // leg-hull joint was once fitted 30 times too stiff that way).
-  for (const auto& m : d.frequencies) {
-    Eigen::Index best = 0;
-    for (Eigen::Index k = 1; k < f.size(); ++k)
-      if (std::abs(f[k] - m.frequency) < std::abs(f[best] - m.frequency)) best = k;
+  // Every measured peak against one model mode, however far: leaving out a peak that no
+  // mode is near would make the stage's chi-square jump where a mode moves out of reach,
+  // and a fit would push modes away from the peaks to drop them (a soft leg-hull joint was
+  // once fitted 30 times too stiff that way). The mode is the one of the shape the peak was
+  // paired with at the session's rig (mode_pairing.cpp), not whichever comes nearest.
+  if (d.peakShapes.size() != d.frequencies.size()) throw std::logic_error("impact stage: the peaks are not paired with modes (pairPeaksWithModes)");
+  std::vector<double> peaks;
+  for (const auto& m : d.frequencies) peaks.push_back(m.frequency);
+  const SampledModes sm = sampledModes(rig, d.shapeStations, peaks);
+  const Eigen::VectorXd& f = sm.frequencyHz;
+  for (size_t i = 0; i < d.frequencies.size(); ++i) {
+    const auto& m = d.frequencies[i];
+    const Eigen::Index best = pairedMode(sm, d.peakShapes[i], m.frequency);
     const double um = best < d.frequencyModelError.size() ? d.frequencyModelError[best] * f[best] : 0.0;
     const double u = std::hypot(m.stdError, um);
     out.r.push_back((f[best] - m.frequency) / u);
@@ -167,23 +173,37 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
     }
     return chi2;
   };
-  double a = effectToX(c.min, c), b = effectToX(c.max, c);
+  const double a = effectToX(c.min, c), b = effectToX(c.max, c);
   // A coarse scan first: the cost can have a plateau where the effect is nearly rigid.
   const int n = 24;
-  double bestX = a, bestC = cost(a);
-  for (int i = 1; i <= n; ++i) {
-    const double x = a + (b - a) * i / n;
-    const double v = cost(x);
-    if (v < bestC) bestC = v, bestX = x;
+  std::vector<double> xs(n + 1), costs(n + 1);
+  for (int i = 0; i <= n; ++i) xs[static_cast<size_t>(i)] = a + (b - a) * i / n, costs[static_cast<size_t>(i)] = cost(xs[static_cast<size_t>(i)]);
+  // Then the scan's three lowest local minima are each refined, not only its lowest point:
+  // the impact peaks are known to 1e-5, so the well around the right value can be narrower
+  // than the scan's step, and the scan can miss its bottom by more than it misses that of a
+  // broad wrong minimum (a translational support spring was fitted at 6.4 kN/m against a
+  // truth of 200 kN/m that way).
+  std::vector<int> minima;
+  for (int i = 0; i <= n; ++i) {
+    const double v = costs[static_cast<size_t>(i)];
+    if (std::isfinite(v) && (i == 0 || v < costs[static_cast<size_t>(i - 1)]) && (i == n || v <= costs[static_cast<size_t>(i + 1)])) minima.push_back(i);
   }
-  double lo = std::max(a, bestX - (b - a) / n), hi = std::min(b, bestX + (b - a) / n);
+  std::stable_sort(minima.begin(), minima.end(), [&](int p, int q) { return costs[static_cast<size_t>(p)] < costs[static_cast<size_t>(q)]; });
+  if (minima.size() > 3) minima.resize(3);
+  if (minima.empty()) minima.push_back(0);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), c1 = cost(x1), c2 = cost(x2);
-  for (int it = 0; it < 60; ++it) {
-    if (c1 < c2) hi = x2, x2 = x1, c2 = c1, x1 = hi - g * (hi - lo), c1 = cost(x1);
-    else lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo), c2 = cost(x2);
+  double bestX = a, bestC = std::numeric_limits<double>::infinity();
+  for (int i : minima) {
+    double lo = xs[static_cast<size_t>(std::max(0, i - 1))], hi = xs[static_cast<size_t>(std::min(n, i + 1))];
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), c1 = cost(x1), c2 = cost(x2);
+    for (int it = 0; it < 60; ++it) {
+      if (c1 < c2) hi = x2, x2 = x1, c2 = c1, x1 = hi - g * (hi - lo), c1 = cost(x1);
+      else lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo), c2 = cost(x2);
+    }
+    const double x = 0.5 * (lo + hi), v = std::min(c1, c2);
+    if (v < bestC || !std::isfinite(bestC)) bestC = v, bestX = x;
   }
-  return effectFromX(0.5 * (lo + hi), c);
+  return effectFromX(bestX, c);
 }
 
 std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
@@ -310,6 +330,7 @@ StageData stageData(const Session& s, std::vector<std::string>& notes) {
     const Eigen::VectorXd a = cal::naturalFrequenciesHz(s.rig), b = cal::naturalFrequenciesHz(fine);
     const Eigen::Index n = std::min(a.size(), b.size());
     d.frequencyModelError = ((a.head(n) - b.head(n)).array().abs() / a.head(n).array()).matrix();
+    pairPeaksWithModes(d, s.rig);
   }
   return d;
 }

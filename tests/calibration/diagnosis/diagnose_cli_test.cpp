@@ -161,6 +161,24 @@ TEST(DiagnoseCli, SoftSupportPivotsAreFoundFromTheSwayTestAndTheShakerRecords) {
   fs::remove_all(dir);
 }
 
+// The study's support_translation-m1-s2 case (200 kN/m). Fitted to the static and impact
+// tests, the spring comes out at 200 kN/m and the shaker records then give the fixity to
+// 1.5%. With the impact peaks paired with whichever mode came nearest, the aft legs' mode
+// took the fore leg's 241.25 Hz peak at 183 kN/m: the verdict kept the shaker-fitted
+// spring instead, with the fixity at 1014 N m/rad (+84%).
+TEST(DiagnoseCli, SoftSupportPivotsFittedToTheRigTestsGiveTheFixity) {
+  const fs::path dir = test::processTempDir("diagnose-st2");
+  const json d = diagnose(vlabSession(dir, R"({"support_translation": {"kx": 2e5}})", 2, 2).string() +
+                          " --folds 4 --effects support_translation");
+  expectFound(d, "support_translation", "kx", 2e5);
+  const json& c = candidate(d, "support_translation");
+  EXPECT_NEAR(c["parameters"]["kx"].get<double>(), 2e5, 0.02 * 2e5);
+  EXPECT_EQ(c["fitted_on"][1], "static") << c["fitted_on"].dump();
+  EXPECT_TRUE(c["open_after"].empty()) << c["open_after"].dump();
+  EXPECT_NEAR(d["verdict"]["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
+  fs::remove_all(dir);
+}
+
 // Modal damping of 0.75% on the sway mode and 0.5% on the others, where the session's
 // Rayleigh law gives 0.46% and 0.19%: the shaker band cannot see it (alpha and beta give
 // its one mode any damping), the hammer test's damping ratios do. No candidate changes
@@ -331,8 +349,9 @@ TEST(DiagnoseCli, AMovedSensorIsFoundBesideTheModelledSensorMasses) {
   EXPECT_EQ(v["effect"], "sensor_position(CH5)") << v["sentence"];
   EXPECT_GE(v["heldout_shrink_pct"].get<double>(), 50.0);
   for (const json& c : d["candidates"])
-    if (c["effect"] == "sensor_position" && c["channel"] == "CH5")
+    if (c["effect"] == "sensor_position" && c["channel"] == "CH5") {
       EXPECT_NEAR(c["parameters"]["offset"].get<double>(), 0.01, 0.0025);  // 11.7 +- 0.8 mm measured
+    }
   EXPECT_NEAR(v["support_kr_after"].get<double>(), kTruthSupportKr, 0.03 * kTruthSupportKr);
   for (const json& w : d["warnings"]) EXPECT_EQ(w.get<std::string>().find("not evaluated"), std::string::npos) << w;
   fs::remove_all(dir);
