@@ -258,6 +258,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   dyn.gMax = std::numeric_limits<double>::infinity();
   if (dyn.alphaRef > 0) dyn.gMax = std::min(dyn.gMax, dyn.alpha.max / dyn.alphaRef);
   if (dyn.betaRef > 0) dyn.gMax = std::min(dyn.gMax, dyn.beta.max / dyn.betaRef);
+  if (haveDynamic) dyn.gMin = dampingFloor(dyn, start);
   std::vector<ident::SubstructureParameters> starts{start};
   for (double f : {0.1, 0.9}) {
     ident::SubstructureParameters p = start;
@@ -304,6 +305,9 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     steps.done("baseline: fold " + std::to_string(f + 1) + " of " + std::to_string(K));
   }
   rep.supportKrBefore = baseAll.p.supportKr;
+  rep.supportKrBeforeStdError = baseAll.krSe;
+  rep.alphaBefore = baseAll.p.alpha, rep.betaBefore = baseAll.p.beta;
+  rep.dampingScaleFloor = dyn.gMin;
   // Per record: consistency of the fixity across the force signals.
   for (int r = 0; r < nrec; ++r) {
     std::vector<ident::SubstructureParameters> recordStarts{baseAll.p};

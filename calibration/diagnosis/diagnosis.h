@@ -146,6 +146,9 @@ struct DiagnosisReport {
   double krScatterChi2 = 0.0;  // of the per-record kr about their mean, in their SEs
   int krScatterDof = 0;
   double supportKrStatic = 0.0, supportKrBefore = 0.0;
+  double supportKrBeforeStdError = 0.0;  // of supportKrBefore (delta method, every record)
+  double alphaBefore = 0.0, betaBefore = 0.0;  // the Rayleigh damping fitted with it
+  double dampingScaleFloor = 0.0;        // the fits' least damping scale g, (alpha, beta) = g x the session's
   std::vector<CandidateResult> candidates;  // best first
   // Greedy pairs, tried when no single candidate closes the gap: the two best single
   // candidates each with the others that change a stage they left open, fitted jointly and

@@ -33,8 +33,9 @@ struct Dynamic {
   ident::Unknown kr, alpha, beta;
   // One mode lies in the band, so alpha and beta are nearly collinear there (only
   // alpha + beta w^2 is seen): the diagnosis fits one damping scale g with
-  // (alpha, beta) = g (alphaRef, betaRef), g in [0, gMax] (the session's bounds).
-  double alphaRef = 0.0, betaRef = 0.0, gMax = 1.0;
+  // (alpha, beta) = g (alphaRef, betaRef), g in [gMin, gMax] (gMax: the session's bounds;
+  // gMin: dampingFloor).
+  double alphaRef = 0.0, betaRef = 0.0, gMin = 0.0, gMax = 1.0;
   double krStatic = 0.0;
   int fitIterations = 30;  // DiagnosisOptions::fitIterations
   std::shared_ptr<ident::ReducedSubstructure> base;
@@ -143,6 +144,15 @@ struct FitResult {
 // "" for a converged fit, else what to tell: `what` (e.g. "fold 2") stopped without
 // converging, with the iteration count and the fitted fixity.
 std::string convergenceNote(const FitResult& fit, const std::string& what);
+
+// The least damping scale g at which the records' circular model holds: every in-band mode
+// of the substructure (at `p`'s fixity) decays by kWrapDecays time constants within the
+// records' shortest wrap lag (InstrumentResidual::wrapSeconds). Below it the prediction on
+// the padded record's lines is not the response to the record: a fit let free to reach no
+// damping found minima wherever the undamped mode crossed a line (every 14 N m/rad of
+// fixity on the 1:210 leg), with standard errors 30 times too small.
+constexpr double kWrapDecays = 5.0;
+double dampingFloor(const Dynamic& d, const ident::SubstructureParameters& p);
 
 inline double toUnit(double v, const ident::Unknown& u) { return (v - u.min) / (u.max - u.min); }
 inline double fromUnit(double x, const ident::Unknown& u) { return u.min + x * (u.max - u.min); }

@@ -75,6 +75,10 @@ ordered_json diagnosisJson(const DiagnosisReport& r) {
                       {"explained_at", r.location.explainedAt}};
   base["support_kr_static"] = r.supportKrStatic;
   base["support_kr"] = r.supportKrBefore;
+  base["support_kr_std_error"] = r.supportKrBeforeStdError;
+  base["alpha"] = r.alphaBefore;
+  base["beta"] = r.betaBefore;
+  base["damping_scale_floor"] = r.dampingScaleFloor;
   base["records_support_kr"] = r.recordKr;
   base["records_support_kr_std_error"] = r.recordKrSe;
   base["support_kr_scatter"] = {{"chi2", r.krScatterChi2}, {"dof", r.krScatterDof}};

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include <ceres/ceres.h>
 
@@ -23,7 +24,7 @@ class DynamicFit {
     int k = 0;
     auto unit = [&](const ident::Unknown& u) { return fromUnit(std::clamp(x[k++], 0.0, 1.0), u); };
     p.supportKr = layout_.pinKr ? d_.krStatic : unit(d_.kr);
-    const double g = std::clamp(x[k++], 0.0, 1.0) * d_.gMax;
+    const double g = d_.gMin + std::clamp(x[k++], 0.0, 1.0) * (d_.gMax - d_.gMin);
     p.alpha = g * d_.alphaRef;
     p.beta = g * d_.betaRef;
     fx = fixed_;
@@ -188,7 +189,7 @@ std::vector<double> startVector(const Dynamic& d, const Layout& l, const ident::
   std::vector<double> x;
   if (!l.pinKr) x.push_back(std::clamp(toUnit(p.supportKr, d.kr), 0.0, 1.0));
   const double g = d.alphaRef > 0 ? p.alpha / d.alphaRef : p.beta / d.betaRef;
-  x.push_back(std::clamp(g / d.gMax, 0.0, 1.0));
+  x.push_back(std::clamp((g - d.gMin) / (d.gMax - d.gMin), 0.0, 1.0));
   for (size_t e = 0; e < l.effects.size(); ++e) x.push_back(effectToX(effectStarts[e], *l.effects[e]));
   return x;
 }
@@ -212,6 +213,21 @@ FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layou
   // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
   // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
   return best;
+}
+
+double dampingFloor(const Dynamic& d, const ident::SubstructureParameters& p) {
+  double wrap = std::numeric_limits<double>::infinity();
+  for (const InstrumentResidual& r : d.records) wrap = std::min(wrap, r.wrapSeconds());
+  double g = 0.0;
+  for (const double f : d.base->frequenciesHz(p)) {
+    if (f < d.lo || f > d.hi) continue;
+    const double w = 2.0 * std::numbers::pi * f, zetaRef = d.alphaRef / (2.0 * w) + 0.5 * d.betaRef * w;
+    if (zetaRef > 0.0) g = std::max(g, kWrapDecays / (w * wrap) / zetaRef);
+  }
+  if (g >= d.gMax)
+    throw InputError("session.json identification.unknowns",
+                     "the damping bounds allow no damping at which the shaker records' substructure response decays within " + fmt(wrap) + " s (raise alpha.max or beta.max)");
+  return g;
 }
 
 std::string convergenceNote(const FitResult& fit, const std::string& what) {

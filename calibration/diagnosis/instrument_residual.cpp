@@ -28,9 +28,12 @@ InstrumentResidual::InstrumentResidual(const ident::SubstructureRecord& rec, con
     throw InputError("shaker record " + rec.label, "too short for the diagnosis: " + std::to_string(n_) + " samples give " +
                                                        std::to_string(starts_.size()) + " Welch segments of " +
                                                        std::to_string(W) + " after skip_seconds (at least 4 needed)");
-  // Circular convolution is enough: the response to the record's last samples wraps onto
-  // its first `skipSeconds`, which are excluded anyway (at least 5 decay time constants).
-  nfft_ = dsp::fastFftLength(n_ + first_);
+  // Circular convolution on the padded record: the response to the record's last samples
+  // wraps onto its start. A kept sample sees that wrap at a lag of at least wrapSeconds(),
+  // the padding and the skipped start together; the padding of one record length keeps
+  // that lag long enough for a lightly damped fit (the diagnosis's damping floor,
+  // diagnosis.cpp) and resolves a resonance 4 times narrower than the record alone.
+  nfft_ = dsp::fastFftLength(2 * n_ + first_);
   A_.resize(3, nfft_ / 2 + 1);
   Y_.resize(rec.internal.rows(), nfft_ / 2 + 1);
   for (int c = 0; c < 3; ++c) A_.row(c) = dsp::rfft(rec.interface.row(c).transpose(), nfft_).transpose();

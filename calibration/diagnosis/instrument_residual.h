@@ -69,6 +69,10 @@ class InstrumentResidual {
 
   ResidualSpectra spectra(const DynamicPrediction& m, double loHz, double hiHz) const;
   double sampleRate() const { return fs_; }
+  // The shortest lag at which the circular model's wrap reaches a kept sample, s: the
+  // prediction is the linear response to the record only for a substructure whose
+  // response has decayed by then.
+  double wrapSeconds() const { return static_cast<double>(nfft_ - n_ + first_) / fs_; }
   Eigen::Index outputs() const { return Y_.rows(); }
   const std::string& label() const { return label_; }
 

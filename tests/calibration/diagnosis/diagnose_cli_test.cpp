@@ -90,6 +90,30 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   fs::remove_all(dir);
 }
 
+// The study's sensor_dynamics-m2-s1 case: the gyro's low-pass at 400 Hz. Without it the
+// shaker fit drove the damping to zero, where the prediction on the record's lines is no
+// longer the response to the record: the cost then had a minimum wherever the undamped
+// mode crossed a line (every 14 N m/rad of fixity), the fixity's standard error read 1.9
+// N m/rad, and a channel skew on CH5 won with the fixity 5% low. With the damping held
+// where the circular model holds, the low-pass is found (391 Hz measured), the baseline's
+// standard error is 13.7 N m/rad, and the fixity comes out at 571 N m/rad (+3.9%: outside
+// issue 8's 3%, inside its own two standard errors).
+TEST(DiagnoseCli, TheShakerFitsKeepTheDampingWhereTheRecordsCircularModelHolds) {
+  const fs::path dir = test::processTempDir("diagnose-sd400");
+  const fs::path session =
+      vlabSession(dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 400, "accel_highpass_hz": 0.5}})", 1, 1);
+  const json d = diagnose(session.string() + " --folds 4 --effects sensor_dynamics,channel_skew");
+  const json& b = d["baseline"];
+  const double floor = b["damping_scale_floor"].get<double>();
+  EXPECT_GT(floor, 0.0);
+  EXPECT_GE(b["alpha"].get<double>(), floor * 0.5 * (1.0 - 1e-9));  // the session's alpha is 0.5
+  EXPECT_GT(b["support_kr_std_error"].get<double>(), 5.0);
+  EXPECT_EQ(d["verdict"]["effect"], "sensor_dynamics(CH4)") << d["verdict"]["sentence"];
+  EXPECT_NEAR(candidate(d, "sensor_dynamics")["parameters"]["gyro_lowpass_hz"].get<double>(), 400.0, 0.25 * 400.0);
+  EXPECT_NEAR(d["verdict"]["support_kr_after"].get<double>(), kTruthSupportKr, 0.05 * kTruthSupportKr);
+  fs::remove_all(dir);
+}
+
 // The records' consistency check (issue 8: "scatter beyond the standard errors is itself a
 // gap signal") fits each record alone. With the gyro's low-pass missing from the model, a
 // single record's fixity has several minima; fitted only from the all-record answer, the
