@@ -120,6 +120,9 @@ TEST(DiagnoseCli, TheShakerFitsKeepTheDampingWhereTheRecordsCircularModelHolds) 
 // four records stopped next to it (482.7-484.1 N m/rad against standard errors of 14-22,
 // a scatter chi-square of 0.004 on 3 dof). From the baseline's starts too they spread over
 // 496-521 N m/rad (3.9). Below chi-square(3)'s 1% point (0.115) the check cannot see a gap.
+// Those minima came from fits free to reach no damping (see the test above); with the
+// damping floor the baseline's fits end on the floor, which the report warns of, and the
+// records give 535-567 N m/rad with standard errors of 33-74 (chi-square 0.36).
 TEST(DiagnoseCli, EachRecordsFixityIsFittedFromTheBaselinesStartsNotOnlyFromTheAllRecordAnswer) {
   const fs::path dir = test::processTempDir("diagnose-record-kr");
   const fs::path session = vlabSession(
@@ -128,6 +131,9 @@ TEST(DiagnoseCli, EachRecordsFixityIsFittedFromTheBaselinesStartsNotOnlyFromTheA
   const json& scatter = d["baseline"]["support_kr_scatter"];
   EXPECT_EQ(scatter["dof"].get<int>(), 3);
   EXPECT_GT(scatter["chi2"].get<double>(), 0.115) << d["baseline"]["records_support_kr"].dump();
+  bool floorWarned = false;
+  for (const json& w : d["warnings"]) floorWarned |= w.get<std::string>().find("the damping ends on its floor") != std::string::npos;
+  EXPECT_TRUE(floorWarned) << d["warnings"].dump();
   fs::remove_all(dir);
 }
 
