@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,20 +40,6 @@ bool singularStiffness(const Eigen::MatrixXd& K) {
 // A zero or negative eigenvalue is a mechanism or a buckled structure.
 bool mechanismOrBuckled(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& K) {
   return lambda[0] <= 1e-12 * lambda.cwiseAbs().maxCoeff() && (lambda[0] <= 0.0 || singularStiffness(K));
-}
-
-// The eigenvalues omega^2 when K and M pass modalAnalysis's checks without needing a mode
-// shape to explain a failure; nothing otherwise.
-std::optional<Eigen::VectorXd> eigenvaluesOfRegularModel(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
-  if (K.rows() == 0 || !K.allFinite() || !M.allFinite()) return std::nullopt;
-  if (Eigen::LLT<Eigen::MatrixXd>(M).info() != Eigen::Success) return std::nullopt;
-  // The tridiagonal QR steps act on the eigenvalues alike with or without the vectors'
-  // rotations, so these are bit for bit modalAnalysis's.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly | Eigen::Ax_lBx);
-  if (es.info() != Eigen::Success) return std::nullopt;
-  const Eigen::VectorXd& lambda = es.eigenvalues();
-  if (mechanismOrBuckled(lambda, K)) return std::nullopt;
-  return lambda;
 }
 
 // Solves (T - mu I) x = b in place for the symmetric tridiagonal T (diagonal d,
@@ -145,8 +130,7 @@ ModalResult modalAnalysis(const FrameModel& model) {
 }
 
 Eigen::VectorXd naturalFrequencies(const FrameModel& model) {
-  if (const auto lambda = eigenvaluesOfRegularModel(model.K(), model.M())) return lambda->cwiseSqrt();
-  return modalAnalysis(model).omega;  // throws what is wrong
+  return selectedModes(model, [](const Eigen::VectorXd&) { return std::vector<Eigen::Index>{}; }).omega;
 }
 
 SelectedModes selectedModes(const FrameModel& model, const std::function<std::vector<Eigen::Index>(const Eigen::VectorXd& omega)>& pick) {
@@ -159,8 +143,9 @@ SelectedModes selectedModes(const FrameModel& model, const std::function<std::ve
   };
   if (n == 0 || !K.allFinite() || !M.allFinite()) fail();
   // GeneralizedSelfAdjointEigenSolver's steps without its vectors, so that the eigenvalues
-  // are naturalFrequencies's bit for bit: C = L^-1 K L^-T with M = L L^T, scaled to
-  // [-1, 1], reduced to tridiagonal T = Q^T C Q, and T's eigenvalues.
+  // are modalAnalysis's bit for bit (the tridiagonal QR steps act on them alike with or
+  // without the vectors' rotations): C = L^-1 K L^-T with M = L L^T, scaled to [-1, 1],
+  // reduced to tridiagonal T = Q^T C Q, and T's eigenvalues.
   const Eigen::LLT<Eigen::MatrixXd> cholM(M);
   if (cholM.info() != Eigen::Success) fail();
   Eigen::MatrixXd C = K.selfadjointView<Eigen::Lower>();

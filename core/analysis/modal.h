@@ -24,9 +24,8 @@ ModalResult modalAnalysis(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
 ModalResult modalAnalysis(const FrameModel& model);
 
 // The natural frequencies alone (rad/s, ascending), for fits that compare frequencies
-// only: the same solver's eigenvalues without its eigenvectors, the same numbers as
-// modalAnalysis(model).omega at two fifths of the cost (BM_NaturalFrequenciesCompleteModel).
-// The same checks and messages.
+// only: selectedModes without shapes, the same numbers as modalAnalysis(model).omega at
+// two fifths of the cost (BM_NaturalFrequenciesCompleteModel). The same checks and messages.
 Eigen::VectorXd naturalFrequencies(const FrameModel& model);
 
 // The natural frequencies (rad/s, ascending: naturalFrequencies's, bit for bit) and the
