@@ -283,7 +283,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     if (const std::string n = convergenceNote(fit, "baseline, " + what); !n.empty()) rep.warnings.push_back(n);
   };
   noteBaseline(baseAll, "every record");
-  if (const double g = dyn.alphaRef > 0 ? baseAll.p.alpha / dyn.alphaRef : baseAll.p.beta / dyn.betaRef; g <= dyn.gMin * (1.0 + 1e-6) && dyn.gMin > 0)
+  if (const double g = dampingScale(dyn, baseAll.p); g <= dyn.gMin * (1.0 + 1e-6) && dyn.gMin > 0)
     rep.warnings.push_back("baseline, every record: the damping ends on its floor (" + fmt(g) + " x the session's alpha and beta), the least at which the "
                            "prediction of a record holds; the records ask for less, as a phase lag the model lacks can make them (the gyro's "
                            "low-pass did on the virtual lab)");

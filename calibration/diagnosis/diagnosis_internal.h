@@ -153,6 +153,8 @@ std::string convergenceNote(const FitResult& fit, const std::string& what);
 // fixity on the 1:210 leg), with standard errors 30 times too small.
 constexpr double kWrapDecays = 5.0;
 double dampingFloor(const Dynamic& d, const ident::SubstructureParameters& p);
+// p's damping as the scale g of the session's (alpha, beta) = g (alphaRef, betaRef).
+double dampingScale(const Dynamic& d, const ident::SubstructureParameters& p);
 
 inline double toUnit(double v, const ident::Unknown& u) { return (v - u.min) / (u.max - u.min); }
 inline double fromUnit(double x, const ident::Unknown& u) { return u.min + x * (u.max - u.min); }

@@ -188,8 +188,7 @@ std::vector<double> startVector(const Dynamic& d, const Layout& l, const ident::
                                 const std::vector<double>& effectStarts) {
   std::vector<double> x;
   if (!l.pinKr) x.push_back(std::clamp(toUnit(p.supportKr, d.kr), 0.0, 1.0));
-  const double g = d.alphaRef > 0 ? p.alpha / d.alphaRef : p.beta / d.betaRef;
-  x.push_back(std::clamp((g - d.gMin) / (d.gMax - d.gMin), 0.0, 1.0));
+  x.push_back(std::clamp((dampingScale(d, p) - d.gMin) / (d.gMax - d.gMin), 0.0, 1.0));
   for (size_t e = 0; e < l.effects.size(); ++e) x.push_back(effectToX(effectStarts[e], *l.effects[e]));
   return x;
 }
@@ -213,6 +212,10 @@ FitResult fitDynamic(const Dynamic& d, const std::vector<int>& recs, const Layou
   // Not reweighted at the solution: a wrong model's own floor de-weights the lines where it
   // is wrong, and the fits then wander to other minima (seen on a gyro low-pass case).
   return best;
+}
+
+double dampingScale(const Dynamic& d, const ident::SubstructureParameters& p) {
+  return d.alphaRef > 0 ? p.alpha / d.alphaRef : p.beta / d.betaRef;
 }
 
 double dampingFloor(const Dynamic& d, const ident::SubstructureParameters& p) {
