@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +47,14 @@ fs::path vlabSession(const fs::path& dir, const std::string& effects, int seed, 
   return dir / "s";
 }
 
+// The gyro's first-order low-pass at `lowpassHz`, with the study's high-passes (gyro 0.3 Hz,
+// accelerometers 0.5 Hz).
+fs::path gyroLowPassSession(const fs::path& dir, double lowpassHz, int seed, int shakerSeed, double noisePercent = 5.0) {
+  const std::string effects = R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": )" + std::to_string(lowpassHz) +
+                              R"(, "accel_highpass_hz": 0.5}})";
+  return vlabSession(dir, effects, seed, shakerSeed, noisePercent);
+}
+
 // The bundled demo campaign: a leg-to-hull joint of 1e4 N m/rad that session.json omits.
 // It lies above the instrumented substructure: the static and impact stages reveal it and
 // the shaker records cannot (their residual changes with it by nothing).
@@ -74,8 +83,7 @@ TEST(DiagnoseCli, DemoCampaignsHullJointIsFoundFromTheStaticAndImpactStages) {
 // the spring test, which the fixity stage (never fitted) refuses.
 TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
   const fs::path dir = test::processTempDir("diagnose-sd");
-  const fs::path session =
-      vlabSession(dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}})", 3, 1);
+  const fs::path session = gyroLowPassSession(dir, 800, 3, 1);
   const json d = diagnose(session.string() + " --folds 4 --effects sensor_dynamics,channel_skew,leg_hull_joint");
   const json& v = d["verdict"];
   EXPECT_EQ(v["effect"], "sensor_dynamics(CH4)") << v["sentence"];
@@ -100,8 +108,7 @@ TEST(DiagnoseCli, GyroLowPassIsFoundFromTheShakerRecords) {
 // issue 8's 3%, inside its own two standard errors).
 TEST(DiagnoseCli, TheShakerFitsKeepTheDampingWhereTheRecordsCircularModelHolds) {
   const fs::path dir = test::processTempDir("diagnose-sd400");
-  const fs::path session =
-      vlabSession(dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 400, "accel_highpass_hz": 0.5}})", 1, 1);
+  const fs::path session = gyroLowPassSession(dir, 400, 1, 1);
   const json d = diagnose(session.string() + " --folds 4 --effects sensor_dynamics,channel_skew");
   const json& b = d["baseline"];
   const double floor = b["damping_scale_floor"].get<double>();
@@ -125,8 +132,7 @@ TEST(DiagnoseCli, TheShakerFitsKeepTheDampingWhereTheRecordsCircularModelHolds) 
 // records give 535-567 N m/rad with standard errors of 33-74 (chi-square 0.36).
 TEST(DiagnoseCli, EachRecordsFixityIsFittedFromTheBaselinesStartsNotOnlyFromTheAllRecordAnswer) {
   const fs::path dir = test::processTempDir("diagnose-record-kr");
-  const fs::path session = vlabSession(
-      dir, R"({"sensor_dynamics": {"gyro_highpass_hz": 0.3, "gyro_lowpass_hz": 800, "accel_highpass_hz": 0.5}})", 1, 1, 0.5);
+  const fs::path session = gyroLowPassSession(dir, 800, 1, 1, 0.5);
   const json d = diagnose(session.string() + " --folds 2 --effects channel_skew");
   const json& scatter = d["baseline"]["support_kr_scatter"];
   EXPECT_EQ(scatter["dof"].get<int>(), 3);
