@@ -76,18 +76,27 @@ int main(int argc, char** argv) {
         o.ga.runs = runs;
         o.ga.generations = generations;
         o.ga.threads = threads;
-        std::vector<double> krs;
+        std::vector<double> krs, ses;
         const auto t0 = std::chrono::steady_clock::now();
         for (const SubstructureRecord& rec : recs) {
           o.ga.seed = krs.size() + 1;
-          krs.push_back(identifyRecord(reduced, rec, truth, unknowns, o).parameters.supportKr);
+          const RecordIdentification id = identifyRecord(reduced, rec, truth, unknowns, o);
+          krs.push_back(id.parameters.supportKr);
+          const auto se = id.stdErrors.find("support_kr");
+          ses.push_back(se == id.stdErrors.end() ? std::nan("") : se->second);
         }
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const ParameterSummary sum = summarize(krs, truth.supportKr);
         std::printf("noise %s%%, %s, compensation %s: support_kr mean error %.3f%%, error of the mean %.3f%% (%d records, %.0f s); kr/truth:",
                     noise.c_str(), domain.c_str(), comp.c_str(), sum.meanErrorPct, sum.errorOfMeanPct, records, secs);
         for (double k : krs) std::printf(" %.4f", k / truth.supportKr);
-        std::printf("\n");
+        // The scatter against the fits' own standard errors (delta method at each optimum):
+        // an RMS error near the RMS standard error says the estimator is as good as its
+        // objective's curvature allows.
+        double e2 = 0.0, s2 = 0.0;
+        for (size_t r = 0; r < krs.size(); ++r)
+          e2 += std::pow(krs[r] / truth.supportKr - 1, 2), s2 += std::pow(ses[r] / truth.supportKr, 2);
+        std::printf("; RMS error %.3f%%, RMS standard error %.3f%%\n", 100 * std::sqrt(e2 / krs.size()), 100 * std::sqrt(s2 / krs.size()));
         std::fflush(stdout);
       }
   }

@@ -125,6 +125,70 @@ void outputSpectrum(const double* tr, const double* ti, Eigen::Index stride, con
   }
 }
 
+// The residual spectra er, ei (real and imaginary parts, L lines x no outputs, column
+// major) on each line times G^-1, where G G^H = C = diag(N_y) + T diag(N_a) T^H (Cholesky,
+// lower) is the covariance that noise alone leaves there. T's entry (output j, channel c)
+// lies at tr/ti + (j * 3 + c) * stride, N_a (L x 3) and N_y (L x no) are column major; g
+// holds the packed lower triangle of G (L x no(no+1)/2 each part). Each step runs over all
+// lines at once (they are independent), in real arithmetic, with G's diagonal kept as its
+// reciprocal, so the loops vectorise, roots and divisions included; cloned for AVX2+FMA.
+// (Line by line, with std::complex, whose operator* calls __muldc3, each line's chain of
+// roots and divisions cost as much as the rest of the residual.)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+void whitenLines(const double* tr, const double* ti, Eigen::Index stride, const double* noiseIn, const double* noiseOut, double* er,
+                 double* ei, Eigen::Index L, Eigen::Index no, double* gRe, double* gIm) {
+  auto at = [L](Eigen::Index j, Eigen::Index l) { return (j * (j + 1) / 2 + l) * L; };
+  for (Eigen::Index j = 0; j < no; ++j) {
+    for (Eigen::Index l = 0; l <= j; ++l) {
+      double* vr = gRe + at(j, l);
+      double* vi = gIm + at(j, l);
+      const double *ar[3], *ai[3], *br[3], *bi[3];
+      for (int c = 0; c < 3; ++c)
+        ar[c] = tr + (j * 3 + c) * stride, ai[c] = ti + (j * 3 + c) * stride, br[c] = tr + (l * 3 + c) * stride,
+        bi[c] = ti + (l * 3 + c) * stride;
+      const double* ny = noiseOut + j * L;
+      const bool diagonal = j == l;
+      SPUD_IVDEP
+      for (Eigen::Index b = 0; b < L; ++b) {  // delta_jl N_y,j + sum_c T_jc conj(T_lc) N_c
+        double r = diagonal ? ny[b] : 0.0, i = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          r += (ar[c][b] * br[c][b] + ai[c][b] * bi[c][b]) * noiseIn[c * L + b];
+          i += (ai[c][b] * br[c][b] - ar[c][b] * bi[c][b]) * noiseIn[c * L + b];
+        }
+        vr[b] = r, vi[b] = i;
+      }
+      for (Eigen::Index m = 0; m < l; ++m) {  // - G_jm conj(G_lm)
+        const double *pr = gRe + at(j, m), *pi = gIm + at(j, m), *qr = gRe + at(l, m), *qi = gIm + at(l, m);
+        SPUD_IVDEP
+        for (Eigen::Index b = 0; b < L; ++b) {
+          vr[b] -= pr[b] * qr[b] + pi[b] * qi[b];
+          vi[b] -= pi[b] * qr[b] - pr[b] * qi[b];
+        }
+      }
+      if (j == l) {
+        for (Eigen::Index b = 0; b < L; ++b) vr[b] = 1.0 / std::sqrt(vr[b]);  // 1 / G_jj
+      } else {
+        const double* inv = gRe + at(l, l);
+        SPUD_IVDEP
+        for (Eigen::Index b = 0; b < L; ++b) vr[b] *= inv[b], vi[b] *= inv[b];
+      }
+    }
+    double* wr = er + j * L;
+    double* wi = ei + j * L;
+    for (Eigen::Index m = 0; m < j; ++m) {  // forward substitution: - G_jm w_m
+      const double *pr = gRe + at(j, m), *pi = gIm + at(j, m), *xr = er + m * L, *xi = ei + m * L;
+      SPUD_IVDEP
+      for (Eigen::Index b = 0; b < L; ++b) {
+        wr[b] -= pr[b] * xr[b] - pi[b] * xi[b];
+        wi[b] -= pr[b] * xi[b] + pi[b] * xr[b];
+      }
+    }
+    const double* inv = gRe + at(j, j);
+    SPUD_IVDEP
+    for (Eigen::Index b = 0; b < L; ++b) wr[b] *= inv[b], wi[b] *= inv[b];
+  }
+}
+
 }  // namespace
 
 void validateRecord(const SubstructureRecord& r, Eigen::Index samples, const std::string& where) {
@@ -196,7 +260,9 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
     if (floorsAllowTheNoiseWeight(N, no)) {
       noiseIn_ = N.leftCols(3);
       noiseOut_ = N.rightCols(no);
-      noiseRef_ = N.rightCols(no).colwise().mean().transpose();
+      // One scale for every whitened residual: the mean over the outputs of
+      // mean N_y,i / E[(a_i^meas)^2], the plain eq. 3.5's weight of a unit of output noise.
+      whitenedScale_ = std::sqrt((N.rightCols(no).colwise().mean().transpose().array() * scale_.array().square()).mean());
       measuredSpectrum_ = std::move(measuredBand);
     }
   }
@@ -234,26 +300,32 @@ Eigen::VectorXd TimeDomainObjective::residuals(const SubstructureParameters& p) 
   Eigen::MatrixXd r;
   if (!weighted()) {
     r = measured_ - simulated(p);
+    for (Eigen::Index i = 0; i < r.rows(); ++i) r.row(i) *= scale_[i];
   } else {
     Eigen::MatrixXd Tre, Tim;
     transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
     dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
     Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
-    const double n = static_cast<double>(nfft_), scale = 1.0 / (n * n);
-    r.resize(measured_.rows(), measured_.cols());
-    for (Eigen::Index i = 0; i < r.rows(); ++i) {
+    const double n = static_cast<double>(nfft_);
+    const Eigen::Index no = measured_.rows(), L = kHi_ - kLo_ + 1;
+    Eigen::MatrixXd Er(L, no), Ei(L, no);
+    for (Eigen::Index i = 0; i < no; ++i) {
       cutSimulationSpectrum(Tre, Tim, i, ws);
-      for (Eigen::Index k = kLo_; k <= kHi_; ++k) {
-        const Eigen::Index b = k - kLo_, t = k - 1;  // band row; transfer row (lines from 1)
-        double v = noiseOut_(b, i);
-        for (int c = 0; c < 3; ++c) v += (Tre(t, i * 3 + c) * Tre(t, i * 3 + c) + Tim(t, i * 3 + c) * Tim(t, i * 3 + c)) * noiseIn_(b, c);
-        Y[k] = (measuredSpectrum_(b, i) * n - Y[k]) * std::sqrt(noiseRef_[i] / v);
-      }
+      Er.col(i) = measuredSpectrum_.col(i).real() * n - Y.segment(kLo_, L).real();
+      Ei.col(i) = measuredSpectrum_.col(i).imag() * n - Y.segment(kLo_, L).imag();
+    }
+    Eigen::MatrixXd gRe(L, no * (no + 1) / 2), gIm(L, no * (no + 1) / 2);
+    whitenLines(&Tre(kLo_ - 1, 0), &Tim(kLo_ - 1, 0), Tre.rows(), noiseIn_.data(), noiseOut_.data(), Er.data(), Ei.data(), L, no,
+                gRe.data(), gIm.data());
+    r.resize(no, measured_.cols());
+    for (Eigen::Index i = 0; i < no; ++i) {
+      Y.head(kLo_).setZero();  // the backward transform overwrites its input
+      Y.tail(Y.size() - kHi_ - 1).setZero();
+      for (Eigen::Index b = 0; b < L; ++b) Y[kLo_ + b] = {Er(b, i), Ei(b, i)};
       ws.backward();
-      r.row(i) = ws.time().segment(first_, last_ - first_).transpose() * scale;
+      r.row(i) = ws.time().segment(first_, last_ - first_).transpose() * (whitenedScale_ / (n * n));
     }
   }
-  for (Eigen::Index i = 0; i < r.rows(); ++i) r.row(i) *= scale_[i];
   return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());
 }
 

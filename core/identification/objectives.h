@@ -45,8 +45,8 @@ struct ObjectiveOptions {
   //   answered with more damping. That removes the bias of the mean, not of the spread: the
   //   estimate's scatter still grows with |T|^2 N_a, and the |.| of eq. 4.1 counts it. So
   //   each term is also weighted by the residual's noise (FrequencyDomainObjective).
-  // - Time domain: each output's residual spectrum is weighted by 1 / sqrt(v_i) with
-  //   v_i = N_y,i + sum_c |T_ic|^2 N_a,c, the variance of the residual that noise alone leaves
+  // - Time domain: the outputs' residual spectra are whitened on each line by
+  //   C = diag(N_y) + T diag(N_a) T^H, the covariance of the residual that noise alone leaves
   //   at the true parameters (TimeDomainObjective::residuals).
   bool compensateNoise = true;
   // A stretch of each record with the shaker off, [noiseBeginSeconds, noiseEndSeconds) from
@@ -59,22 +59,28 @@ struct ObjectiveOptions {
 // Time domain, eq. 3.5: fitness = 1 / (c + sum_i sum_j (a_ij^meas - a_ij^sim)^2 / E[(a_i^meas)^2])
 // with both signals passed through the same band filter.
 //
-// With noise compensation (and a noise floor known for the record), the band filter of the
-// residual a^meas - a^sim also weights each line by sqrt(mean N_y,i / v_i), v_i as in
-// ObjectiveOptions::compensateNoise. Why: the simulation from noisy interface signals
-// carries the input noise through T, and eq. 3.5 counts that share, which grows with the
-// resonance, as misfit, so the plain fit lowers the resonance (more damping, a shifted
-// support_kr: 3.3% per record at 5% noise). Divided by its own standard deviation, the
-// noise's share has the same expected energy whatever the parameters (the weighted output
-// error of errors-in-variables identification), so its minimum in expectation lies at the
-// truth. The weight is 1 where the input noise is negligible against the output's.
+// With noise compensation (and a noise floor known for the record), the residual
+// a^meas - a^sim is whitened on every band line before it goes back to time: the outputs'
+// residual spectra e times G^-1, G G^H = C = diag(N_y) + T diag(N_a) T^H (ObjectiveOptions::
+// compensateNoise), all outputs then scaled alike by the mean over the outputs of
+// mean N_y,i / E[(a_i^meas)^2]. Why: the simulation from noisy interface signals carries the
+// input noise through T, and eq. 3.5 counts that share, which grows with the resonance, as
+// misfit, so the plain fit lowers the resonance (more damping, a shifted support_kr: 3.3%
+// per record at 5% noise). Whitened, the noise's share has the same expected energy whatever
+// the parameters, so the minimum in expectation lies at the truth; this is the weighted
+// output error of errors-in-variables identification, e^H C^-1 e per line. The whole C, not
+// its diagonal: every output is simulated from the same interface signals, so their
+// residuals share that noise (correlation 0.98 between the rig's two accelerometers at the
+// truth, ErrorsInVariables.WhitenedResidualsOfTheOutputsAreUncorrelatedAtTheTruth), and a
+// weight per output counted it once per output. On the prototype study the whole C took the
+// mean error from 5.22% to 4.43% at 5% noise (docs/studies/prototype-numerical-study.md).
 class TimeDomainObjective {
  public:
   TimeDomainObjective(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& opt);
   // Residual vector (a^meas - a^sim) / sqrt(E[(a^meas)^2]) over outputs and used samples,
   // noise-weighted when weighted().
   Eigen::VectorXd residuals(const SubstructureParameters& p) const;
-  bool weighted() const { return noiseRef_.size() > 0; }
+  bool weighted() const { return whitenedScale_ > 0.0; }
   double fitness(const SubstructureParameters& p) const;
   // Band-filtered measured and simulated outputs over the fitted samples (for plots).
   Eigen::MatrixXd measured() const { return measured_; }
@@ -93,12 +99,12 @@ class TimeDomainObjective {
   Eigen::MatrixXd inputRe_, inputIm_;  // interface spectra, lines x 3
   Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
   Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
-  // Noise weighting (empty: none). Band lines kLo..kHi: the measured outputs' spectra
-  // (cut to the record), the interface and output noise PSDs, and per output the band mean
-  // of its own noise PSD, which makes the weight 1 where the input noise is negligible.
+  // Noise whitening (whitenedScale_ 0: none). Band lines kLo..kHi: the measured outputs'
+  // spectra (cut to the record), the interface and output noise PSDs, and the whitened
+  // residuals' common scale.
   Eigen::MatrixXcd measuredSpectrum_;
   Eigen::MatrixXd noiseIn_, noiseOut_;
-  Eigen::VectorXd noiseRef_;
+  double whitenedScale_ = 0.0;
 };
 
 // Frequency domain, eq. 4.1: fitness = 1 / (c + sum over band lines and j <= k of

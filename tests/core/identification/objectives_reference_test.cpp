@@ -4,6 +4,7 @@
 // (ReducedSubstructure::transfer), complex matrices per line, plain FFTs.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <iostream>
 #include <numbers>
 
@@ -92,12 +93,13 @@ Eigen::MatrixXd noiseLevels(const SubstructureRecord& rec, const ObjectiveOption
   return out;
 }
 
-// Eq. 3.5 with the noise weighting: the residual's spectrum (both signals cut to the
-// record) times sqrt(mean N_y,i / v_i) on the band lines, v_i = N_y,i + sum_c |T_ic|^2 N_c,
-// zero elsewhere, back to time, compared after skip_seconds and before the end trim.
+// Eq. 3.5 with the noise weighting: the residual spectra of all outputs (both signals cut
+// to the record) on each band line times G^-1, G G^H = diag(N_y) + T diag(N_a) T^H (Eigen's
+// LLT), zero elsewhere, back to time, compared after skip_seconds and before the end trim,
+// scaled by the outputs' mean of mean N_y,i / E[(a_i^meas)^2].
 double weightedTimeDomainSum(const ReducedSubstructure& model, const SubstructureRecord& rec, const ObjectiveOptions& o,
                              const SubstructureParameters& p) {
-  const Eigen::Index n = o.samples, nfft = nextPow2(2 * n), lines = nfft / 2;
+  const Eigen::Index n = o.samples, nfft = nextPow2(2 * n), lines = nfft / 2, no = rec.internal.rows();
   const double fs = rec.sampleRate, df = fs / static_cast<double>(nfft);
   const Eigen::Index first = std::llround(o.skipSeconds * fs), last = n - std::llround(o.endTrimSeconds * fs);
   const Eigen::Index kLo = static_cast<Eigen::Index>(std::ceil(o.bandLowHz / df)),
@@ -115,23 +117,25 @@ double weightedTimeDomainSum(const ReducedSubstructure& model, const Substructur
       if (k < kLo || k > kHi) Z[k] = 0.0;
     return Z;
   };
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < rec.internal.rows(); ++i) {
+  Eigen::MatrixXcd R(lines + 1, no);
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < no; ++i) {
     Eigen::VectorXcd Y = Eigen::VectorXcd::Zero(lines + 1);
     for (Eigen::Index k = 1; k <= lines; ++k)
       for (int c = 0; c < 3; ++c) Y[k] += T[static_cast<size_t>(k - 1)](i, c) * X[static_cast<size_t>(c)][k];
-    const Eigen::VectorXcd sim = bandOnly(dsp::irfft(Y, nfft)), meas = bandOnly(rec.internal.row(i).transpose());
-    const double mean = N.col(3 + i).segment(kLo, kHi - kLo + 1).mean();
-    Eigen::VectorXcd R = meas - sim;
-    for (Eigen::Index k = kLo; k <= kHi; ++k) {
-      double v = N(k, 3 + i);
-      for (int c = 0; c < 3; ++c) v += std::norm(T[static_cast<size_t>(k - 1)](i, c)) * N(k, c);
-      R[k] *= std::sqrt(mean / v);
-    }
-    const Eigen::VectorXd r = dsp::irfft(R, nfft).segment(first, last - first);
+    const Eigen::VectorXcd meas = bandOnly(rec.internal.row(i).transpose());
+    R.col(i) = meas - bandOnly(dsp::irfft(Y, nfft));
     const Eigen::VectorXd measBand = dsp::irfft(meas, nfft).segment(first, last - first);
-    sum += r.squaredNorm() / (measBand.squaredNorm() / static_cast<double>(last - first));
+    scale += N.col(3 + i).segment(kLo, kHi - kLo + 1).mean() / (measBand.squaredNorm() / static_cast<double>(last - first)) / no;
   }
+  for (Eigen::Index k = kLo; k <= kHi; ++k) {
+    const Eigen::MatrixXcd& Tk = T[static_cast<size_t>(k - 1)];
+    Eigen::MatrixXcd C = Tk * N.row(k).head(3).transpose().cast<std::complex<double>>().asDiagonal() * Tk.adjoint();
+    C.diagonal() += N.row(k).tail(no).transpose().cast<std::complex<double>>();
+    R.row(k) = C.llt().matrixL().solve(R.row(k).transpose()).transpose();
+  }
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < no; ++i) sum += scale * dsp::irfft(R.col(i), nfft).segment(first, last - first).squaredNorm();
   return sum;
 }
 
@@ -252,8 +256,8 @@ TEST(ObjectiveReference, TimeDomainFitnessEqualsTheStraightforwardEq35) {
 }
 
 TEST(ObjectiveReference, NoiseWeightedTimeDomainFitnessEqualsTheStraightforwardWeightedEq35) {
-  // The residual spectrum weighted by sqrt(mean N_y / (N_y + sum_c |T_c|^2 N_c)), N from the
-  // record's quantisation steps and its second half; the physics is ErrorsInVariables.*.
+  // The residual spectra whitened by their noise covariance diag(N_y) + T diag(N_a) T^H, N
+  // from the record's quantisation steps and its second half; the physics is ErrorsInVariables.*.
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
   const SubstructureRecord rec = recordWithNoiseFloors();

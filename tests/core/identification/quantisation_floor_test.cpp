@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <random>
 
 #include "core/dsp/differentiate.h"
 #include "core/dsp/fft.h"
@@ -146,4 +147,43 @@ TEST(ErrorsInVariables, NoiseWeightedTimeDomainFitIsUnbiasedWherePlainEq35IsNot)
   EXPECT_LT(std::abs(std::log(zetaNear450Hz(weighted) / zetaNear450Hz(truth))), std::log(4.0));
   EXPECT_LT(errWeighted, 0.5 * errPlain);
   EXPECT_LT(errWeighted, 0.01);
+}
+
+TEST(ErrorsInVariables, WhitenedResidualsOfTheOutputsAreUncorrelatedAtTheTruth) {
+  // Both internal accelerometers are simulated from the same noisy interface signals, so the
+  // input noise reaches their residuals through T together: near the 448 Hz mode the two
+  // residuals move as the mode shape does. Whitened by the residual's full covariance
+  // diag(N_y) + T diag(N_a) T^H, the outputs' residuals at the true parameters are
+  // uncorrelated and equally loud, which a weight per output (the diagonal alone) leaves
+  // correlated.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  SyntheticRecordOptions so;
+  so.seed = 31;
+  so.samples = 8192;
+  SubstructureRecord rec = synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> unit;
+  rec.whiteNoiseRms.resize(5);
+  for (Eigen::Index ch = 0; ch < 5; ++ch) {
+    auto row = ch < 3 ? rec.interface.row(ch) : rec.internal.row(ch - 3);
+    const double sigma = (ch < 3 ? 0.05 : 0.01) * rms(row.transpose());  // noisy inputs, quieter outputs
+    for (Eigen::Index j = 0; j < row.size(); ++j) row[j] += sigma * unit(rng);
+    rec.whiteNoiseRms[ch] = sigma;
+  }
+  ObjectiveOptions o;
+  o.samples = 8192;
+  o.skipSeconds = 1.0;
+  const TimeDomainObjective whitened(model, rec, o);
+  ASSERT_TRUE(whitened.weighted());
+  o.compensateNoise = false;
+  const TimeDomainObjective plain(model, rec, o);
+  auto byOutput = [](const Eigen::VectorXd& r) { return Eigen::Map<const Eigen::MatrixXd>(r.data(), 2, r.size() / 2); };
+  auto correlation = [](const Eigen::MatrixXd& r) { return r.row(0).dot(r.row(1)) / (r.row(0).norm() * r.row(1).norm()); };
+  const Eigen::MatrixXd rw = byOutput(whitened.residuals(c.truth)), rp = byOutput(plain.residuals(c.truth));
+  std::cout << "[whitened residuals] correlation of the two outputs' residuals at the truth: plain " << correlation(rp) << ", whitened "
+            << correlation(rw) << "; whitened mean squares " << rw.row(0).squaredNorm() << ", " << rw.row(1).squaredNorm() << "\n";
+  EXPECT_GT(std::abs(correlation(rp)), 0.5);
+  EXPECT_LT(std::abs(correlation(rw)), 0.05);
+  EXPECT_NEAR(rw.row(0).squaredNorm() / rw.row(1).squaredNorm(), 1.0, 0.1);
 }
