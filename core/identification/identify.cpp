@@ -251,8 +251,16 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
   out.parameters = fromGenes(u.data(), start, unk);
 
   // Standard errors from the Jacobian at the optimum: cov = s^2 (J^T J)^-1. The residuals
-  // are band-limited, hence correlated; s^2 uses the effective number of independent
-  // residuals (time domain: samples x band / Nyquist) rather than their count.
+  // are band-limited, hence correlated; with m of them and n_eff independent (time domain:
+  // samples x band / Nyquist), noise of variance sigma^2 per residual has the PSD sigma^2
+  // m / n_eff on the band, so cov = sigma^2 (m / n_eff) (J^T J)^-1 for J in the band, and
+  // E[RSS] = sigma^2 (m - d m / n_eff): s^2 = RSS / (n_eff - d).
+  // Frequency domain: the residuals are eq. 4.1's |.| terms of smoothed spectral estimates,
+  // not a band-limited noise, and that count does not describe them. It keeps an extra
+  // m / n_eff: on the demo's ten records the standard errors' RMS is then 14.3 N m/rad
+  // against a scatter of 8.9 (without it they would be 4 times smaller, below the scatter).
+  // (The time domain had the factor too until 2026-12-22: its standard errors then read 1.8
+  // times the scatter of the rig's records, docs/studies/prototype-numerical-study.md.)
   const Eigen::VectorXd r0 = objectives.residuals(out.parameters);
   if (!r0.allFinite())
     throw NumericalError(label + ": the residuals at the identified parameters are not finite (" + describe(out.parameters, unk) + ")");
@@ -262,7 +270,7 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
   const double independent = objectives.frequency ? static_cast<double>(r0.size()) / std::max(1, 2 * opt.objective.parzenLines)
                                                   : static_cast<double>(r0.size()) * band / (records.front()->sampleRate / 2.0);
   const double s2 = r0.squaredNorm() / std::max(1.0, independent - static_cast<double>(d)) *
-                    (static_cast<double>(r0.size()) / std::max(1.0, independent));
+                    (objectives.frequency ? static_cast<double>(r0.size()) / std::max(1.0, independent) : 1.0);
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(d, d, std::numeric_limits<double>::infinity());
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);

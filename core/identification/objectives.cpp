@@ -132,8 +132,8 @@ void outputSpectrum(const double* tr, const double* ti, Eigen::Index stride, con
 // holds the packed lower triangle of G (L x no(no+1)/2 each part). Each step runs over all
 // lines at once (they are independent), in real arithmetic, with G's diagonal kept as its
 // reciprocal, so the loops vectorise, roots and divisions included; cloned for AVX2+FMA.
-// (Line by line, with std::complex, whose operator* calls __muldc3, each line's chain of
-// roots and divisions cost as much as the rest of the residual.)
+// (Line by line with std::complex, whose operator* calls __muldc3, the weighted residual
+// took 153 us instead of 132, BM_TimeDomainFitnessNoiseWeighted.)
 __attribute__((target_clones("arch=x86-64-v3", "default")))
 void whitenLines(const double* tr, const double* ti, Eigen::Index stride, const double* noiseIn, const double* noiseOut, double* er,
                  double* ei, Eigen::Index L, Eigen::Index no, double* gRe, double* gIm) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 #include <numbers>
+#include <random>
 
 #include "core/analysis/newmark.h"
 #include "core/analysis/substructure.h"
@@ -212,6 +213,47 @@ TEST(Identification, NoiseFreeRecordRecoversSupportKrInBothDomains) {
               << r.stdErrors.at("support_kr") << "\n";
     EXPECT_LT(err, 0.005);
   }
+}
+
+TEST(Identification, TimeDomainStandardErrorsAreTheScatterOverRecords) {
+  // The standard error a fit reports is the spread of its answer over records that differ
+  // only in their noise. Sixteen records of one rig, each with its own force and 5% white
+  // noise on every channel (declared, so the fit whitens by it); the scatter of support_kr
+  // over them against the RMS of the fits' own standard errors. With the band's correlation
+  // counted twice (before 2026-12-22) the standard errors read 1.8 times the scatter.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const std::vector<Unknown> unk = {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}, {"beta", 0.0, 2e-5}};
+  IdentifyOptions o;
+  o.domain = Domain::Time;
+  o.objective.skipSeconds = 0.6;  // the unknown initial state has decayed to 0.16% (exp(-t / 0.093 s))
+  o.ga.runs = 2;  // the polish finds the optimum from a rough global search
+  o.ga.generations = 20;
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> unit;
+  std::vector<double> kr, se;
+  for (std::uint64_t seed = 101; seed <= 116; ++seed) {
+    SubstructureRecord rec = c.record(seed);
+    rec.whiteNoiseRms.resize(5);
+    for (Eigen::Index ch = 0; ch < 5; ++ch) {
+      auto row = ch < 3 ? rec.interface.row(ch) : rec.internal.row(ch - 3);
+      const double sigma = 0.05 * std::sqrt(row.squaredNorm() / static_cast<double>(row.size()));
+      for (Eigen::Index j = 0; j < row.size(); ++j) row[j] += sigma * unit(rng);
+      rec.whiteNoiseRms[ch] = sigma;
+    }
+    o.ga.seed = seed;
+    const RecordIdentification r = identifyRecord(model, rec, c.truth, unk, o);
+    kr.push_back(r.parameters.supportKr);
+    se.push_back(r.stdErrors.at("support_kr"));
+  }
+  const Eigen::Map<const Eigen::VectorXd> k(kr.data(), static_cast<Eigen::Index>(kr.size())), e(se.data(), k.size());
+  const double scatter = std::sqrt((k.array() - k.mean()).square().sum() / static_cast<double>(k.size() - 1));
+  const double rmsSe = std::sqrt(e.squaredNorm() / static_cast<double>(e.size()));
+  std::cout << "[standard errors] support_kr over 16 records: mean " << k.mean() << " (truth " << c.truth.supportKr << "), scatter "
+            << scatter << ", RMS standard error " << rmsSe << "\n";
+  // Sixteen records pin the scatter to about +-18% (one sigma).
+  EXPECT_GT(scatter / rmsSe, 0.7);
+  EXPECT_LT(scatter / rmsSe, 1.4);
 }
 
 TEST(Identification, BadInputIsRefusedBeforeAnyComputation) {
