@@ -286,9 +286,15 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
     const double value = parameterValue(out.parameters, k.name);
     if (u[i] < 0.005 || u[i] > 0.995) {
       out.atBound.push_back(k.name);
-      char b[160];
-      std::snprintf(b, sizeof b, ": %s = %.6g ended at its %s search bound (%.6g to %.6g); the optimum may lie outside", k.name.c_str(),
-                    value, u[i] < 0.5 ? "lower" : "upper", k.min, k.max);
+      char b[200];
+      // A damping term cannot go below zero: there the bound is physics, not a search limit
+      // to widen (with one mode in the band the other Rayleigh term carries the damping).
+      if (u[i] < 0.5 && k.min == 0.0 && (k.name == "alpha" || k.name == "beta"))
+        std::snprintf(b, sizeof b, ": %s = %.6g ended at zero, its physical lower limit (search %.6g to %.6g): read it as a limit, not an estimate",
+                      k.name.c_str(), value, k.min, k.max);
+      else
+        std::snprintf(b, sizeof b, ": %s = %.6g ended at its %s search bound (%.6g to %.6g); the optimum may lie outside", k.name.c_str(),
+                      value, u[i] < 0.5 ? "lower" : "upper", k.min, k.max);
       out.warnings.push_back(label + b);
     }
     bool weak = !std::isfinite(se) || se > 0.5 * std::abs(value);

@@ -62,6 +62,21 @@ TEST(IdentificationNumerics, AResultAtASearchBoundIsFlaggedWithItsValueAndTheBou
   EXPECT_TRUE(mentions(r.warnings, "ended at its upper search bound (275 to 400)")) << joined(r.warnings);
 }
 
+TEST(IdentificationNumerics, ADampingTermAtZeroIsReportedAsThePhysicalLimitNotASearchLimit) {
+  // beta held at twice the truth damps the 448 Hz mode more than the record shows, so the
+  // fit wants a negative alpha and stops at zero. That bound is physics: the warning must
+  // not suggest the optimum lies beyond it.
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  SubstructureParameters start = c.truth;
+  start.beta = 2 * c.truth.beta;
+  const RecordIdentification r =
+      identifyRecord(model, c.record(4), start, {{"support_kr", 275.0, 1100.0}, {"alpha", 0.0, 20.0}}, quick());
+  ASSERT_EQ(r.atBound, std::vector<std::string>{"alpha"}) << joined(r.warnings);
+  EXPECT_TRUE(mentions(r.warnings, "ended at zero, its physical lower limit (search 0 to 20)")) << joined(r.warnings);
+  EXPECT_FALSE(mentions(r.warnings, "the optimum may lie outside")) << joined(r.warnings);
+}
+
 TEST(IdentificationNumerics, ALocalRefinementThatDoesNotConvergeIsReportedAndTheSearchBestKept) {
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
