@@ -5,7 +5,6 @@
 #include <chrono>
 #include <iostream>
 #include <numbers>
-#include <random>
 
 #include "core/analysis/newmark.h"
 #include "core/analysis/substructure.h"
@@ -230,19 +229,10 @@ TEST(Identification, TimeDomainStandardErrorsAreTheScatterOverRecords) {
   o.ga.runs = 2;  // the polish finds the optimum from a rough global search
   o.ga.generations = 20;
   std::mt19937_64 rng(17);
-  std::normal_distribution<double> unit;
   std::vector<double> kr, se;
   for (std::uint64_t seed = 101; seed <= 116; ++seed) {
-    SubstructureRecord rec = c.record(seed);
-    rec.whiteNoiseRms.resize(5);
-    for (Eigen::Index ch = 0; ch < 5; ++ch) {
-      auto row = ch < 3 ? rec.interface.row(ch) : rec.internal.row(ch - 3);
-      const double sigma = 0.05 * std::sqrt(row.squaredNorm() / static_cast<double>(row.size()));
-      for (Eigen::Index j = 0; j < row.size(); ++j) row[j] += sigma * unit(rng);
-      rec.whiteNoiseRms[ch] = sigma;
-    }
     o.ga.seed = seed;
-    const RecordIdentification r = identifyRecord(model, rec, c.truth, unk, o);
+    const RecordIdentification r = identifyRecord(model, test::withDeclaredNoise(c.record(seed), 5.0, 5.0, rng), c.truth, unk, o);
     kr.push_back(r.parameters.supportKr);
     se.push_back(r.stdErrors.at("support_kr"));
   }

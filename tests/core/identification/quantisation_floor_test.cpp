@@ -9,7 +9,6 @@
 #include <iostream>
 #include <map>
 #include <numbers>
-#include <random>
 
 #include "core/dsp/differentiate.h"
 #include "core/dsp/fft.h"
@@ -161,16 +160,8 @@ TEST(ErrorsInVariables, WhitenedResidualsOfTheOutputsAreUncorrelatedAtTheTruth) 
   SyntheticRecordOptions so;
   so.seed = 31;
   so.samples = 8192;
-  SubstructureRecord rec = synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so);
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> unit;
-  rec.whiteNoiseRms.resize(5);
-  for (Eigen::Index ch = 0; ch < 5; ++ch) {
-    auto row = ch < 3 ? rec.interface.row(ch) : rec.internal.row(ch - 3);
-    const double sigma = (ch < 3 ? 0.05 : 0.01) * rms(row.transpose());  // noisy inputs, quieter outputs
-    for (Eigen::Index j = 0; j < row.size(); ++j) row[j] += sigma * unit(rng);
-    rec.whiteNoiseRms[ch] = sigma;
-  }
+  const SubstructureRecord rec = test::withDeclaredNoise(synthesizeRecord(c.model, c.s, 0, 0.428, c.internal, so), 5.0, 1.0, rng);
   ObjectiveOptions o;
   o.samples = 8192;
   o.skipSeconds = 1.0;
