@@ -217,7 +217,9 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
   if (last_ - first_ < 16)
     throw InputError(rec.label, "skip_seconds leaves fewer than 16 samples to fit");
   const double df = fs / static_cast<double>(nfft_);
-  kLo_ = static_cast<Eigen::Index>(std::ceil(opt.bandLowHz / df));
+  // A band from 0 Hz starts at the first line: DC carries the channels' offsets, which the
+  // model (no static input) does not simulate.
+  kLo_ = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil(opt.bandLowHz / df)));
   kHi_ = static_cast<Eigen::Index>(std::floor(opt.bandHighHz / df));
   // The response is simulated on every line (DC excluded) so that it can be cut to the
   // record's length exactly like the measurement before both pass the same band filter:

@@ -277,6 +277,24 @@ TEST(ObjectiveReference, NoiseWeightedTimeDomainFitnessEqualsTheStraightforwardW
   EXPECT_FALSE(TimeDomainObjective(model, c.record(11, 5.0), ObjectiveOptions{}).weighted());
 }
 
+TEST(ObjectiveReference, ATimeDomainBandFromZeroHertzLeavesDCOut) {
+  // band_hz may start at 0; DC carries the channels' offsets, which the model does not
+  // simulate, so the band starts at the first line either way (and the noise weight reads
+  // the transfer on lines from the first, never before it).
+  const auto& c = lab();
+  const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
+  const SubstructureRecord rec = recordWithNoiseFloors();
+  ObjectiveOptions fromZero = withSecondHalfAsNoiseWindow(rec), fromFirstLine = fromZero;
+  fromZero.bandLowHz = 0.0;
+  fromFirstLine.bandLowHz = 0.25 * rec.sampleRate / 8192.0;  // inside the first line (4096 samples padded to 8192)
+  for (const bool weighted : {false, true}) {
+    fromZero.compensateNoise = fromFirstLine.compensateNoise = weighted;
+    const TimeDomainObjective a(model, rec, fromZero), b(model, rec, fromFirstLine);
+    EXPECT_EQ(a.weighted(), weighted);
+    EXPECT_EQ(a.fitness(c.truth), b.fitness(c.truth)) << (weighted ? "noise-weighted" : "plain");
+  }
+}
+
 TEST(ObjectiveReference, FrequencyDomainFitnessEqualsTheStraightforwardEq41) {
   const auto& c = lab();
   const ReducedSubstructure model(c.model, 0, 0.428, c.internal);
