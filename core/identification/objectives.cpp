@@ -147,10 +147,9 @@ void whitenLines(const double* tr, const double* ti, Eigen::Index stride, const 
         ar[c] = tr + (j * 3 + c) * stride, ai[c] = ti + (j * 3 + c) * stride, br[c] = tr + (l * 3 + c) * stride,
         bi[c] = ti + (l * 3 + c) * stride;
       const double* ny = noiseOut + j * L;
-      const bool diagonal = j == l;
       SPUD_IVDEP
       for (Eigen::Index b = 0; b < L; ++b) {  // delta_jl N_y,j + sum_c T_jc conj(T_lc) N_c
-        double r = diagonal ? ny[b] : 0.0, i = 0.0;
+        double r = j == l ? ny[b] : 0.0, i = 0.0;
         for (int c = 0; c < 3; ++c) {
           r += (ar[c][b] * br[c][b] + ai[c][b] * bi[c][b]) * noiseIn[c * L + b];
           i += (ai[c][b] * br[c][b] - ar[c][b] * bi[c][b]) * noiseIn[c * L + b];
@@ -263,9 +262,11 @@ TimeDomainObjective::TimeDomainObjective(const ReducedSubstructure& model, const
       noiseIn_ = N.leftCols(3);
       noiseOut_ = N.rightCols(no);
       // One scale for every whitened residual: the mean over the outputs of
-      // mean N_y,i / E[(a_i^meas)^2], the plain eq. 3.5's weight of a unit of output noise.
-      whitenedScale_ = std::sqrt((N.rightCols(no).colwise().mean().transpose().array() * scale_.array().square()).mean());
-      measuredSpectrum_ = std::move(measuredBand);
+      // mean N_y,i / E[(a_i^meas)^2], the plain eq. 3.5's weight of a unit of output noise,
+      // with the 1 / nfft of the spectra (times nfft) and of the backward transform.
+      const double nn = static_cast<double>(nfft_) * static_cast<double>(nfft_);
+      whitenedScale_ = std::sqrt((N.rightCols(no).colwise().mean().transpose().array() * scale_.array().square()).mean()) / nn;
+      measuredSpectrum_ = measuredBand * static_cast<double>(nfft_);  // times nfft, as the simulation's
     }
   }
 }
@@ -308,13 +309,12 @@ Eigen::VectorXd TimeDomainObjective::residuals(const SubstructureParameters& p) 
     transferOnLines(model_.poleResidue(p), omega_, Tre, Tim);
     dsp::RealFftWorkspace& ws = dsp::threadFftWorkspace(nfft_);
     Eigen::Map<Eigen::VectorXcd> Y = ws.spectrum();
-    const double n = static_cast<double>(nfft_);
     const Eigen::Index no = measured_.rows(), L = kHi_ - kLo_ + 1;
     Eigen::MatrixXd Er(L, no), Ei(L, no);
     for (Eigen::Index i = 0; i < no; ++i) {
       cutSimulationSpectrum(Tre, Tim, i, ws);
-      Er.col(i) = measuredSpectrum_.col(i).real() * n - Y.segment(kLo_, L).real();
-      Ei.col(i) = measuredSpectrum_.col(i).imag() * n - Y.segment(kLo_, L).imag();
+      Er.col(i) = measuredSpectrum_.col(i).real() - Y.segment(kLo_, L).real();
+      Ei.col(i) = measuredSpectrum_.col(i).imag() - Y.segment(kLo_, L).imag();
     }
     Eigen::MatrixXd gRe(L, no * (no + 1) / 2), gIm(L, no * (no + 1) / 2);
     whitenLines(&Tre(kLo_ - 1, 0), &Tim(kLo_ - 1, 0), Tre.rows(), noiseIn_.data(), noiseOut_.data(), Er.data(), Ei.data(), L, no,
@@ -325,7 +325,7 @@ Eigen::VectorXd TimeDomainObjective::residuals(const SubstructureParameters& p) 
       Y.tail(Y.size() - kHi_ - 1).setZero();
       for (Eigen::Index b = 0; b < L; ++b) Y[kLo_ + b] = {Er(b, i), Ei(b, i)};
       ws.backward();
-      r.row(i) = ws.time().segment(first_, last_ - first_).transpose() * (whitenedScale_ / (n * n));
+      r.row(i) = ws.time().segment(first_, last_ - first_).transpose() * whitenedScale_;
     }
   }
   return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());

@@ -100,7 +100,7 @@ class TimeDomainObjective {
   Eigen::MatrixXd measured_;        // outputs x used samples, band-filtered
   Eigen::VectorXd scale_;           // 1 / sqrt(E[(a^meas)^2]) per output
   // Noise whitening (whitenedScale_ 0: none). Band lines kLo..kHi: the measured outputs'
-  // spectra (cut to the record), the interface and output noise PSDs, and the whitened
+  // spectra (cut to the record, times nfft), the interface and output noise PSDs, and the whitened
   // residuals' common scale.
   Eigen::MatrixXcd measuredSpectrum_;
   Eigen::MatrixXd noiseIn_, noiseOut_;
