@@ -287,9 +287,10 @@ RecordIdentification identifyRecords(const ReducedSubstructure& model, const std
     if (u[i] < 0.005 || u[i] > 0.995) {
       out.atBound.push_back(k.name);
       char b[200];
-      // A damping term cannot go below zero: there the bound is physics, not a search limit
-      // to widen (with one mode in the band the other Rayleigh term carries the damping).
-      if (u[i] < 0.5 && k.min == 0.0 && (k.name == "alpha" || k.name == "beta"))
+      // No unknown may go below zero (validateUnknowns; only the damping terms may reach it):
+      // a lower bound at zero is physics, not a search limit to widen (with one mode in the
+      // band the other Rayleigh term carries the damping).
+      if (u[i] < 0.5 && k.min == 0.0)
         std::snprintf(b, sizeof b, ": %s = %.6g ended at zero, its physical lower limit (search %.6g to %.6g): read it as a limit, not an estimate",
                       k.name.c_str(), value, k.min, k.max);
       else
