@@ -12,9 +12,11 @@
 //    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
 //    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum of
 //    the noise terms (S_rr S_ff - |S_rf|^2) / (n_eff - 1) / sum |S_yf|^2 (what noise alone
-//    leaves, which the model's own error does not raise), z = (gap / floor - 1)
-//    sqrt(m / 2) over m channel-line terms (Hann lines overlap: m / 2 independent), the
-//    median over the held-out records; a gap also needs gap - floor >= minDynamicExcess.
+//    leaves), and z from each Welch line's residual whitened across the outputs by its
+//    noise covariance (whitenedLine: complex Hotelling T^2, summed over lines against
+//    its mean and variance), the median over the held-out records; a gap also needs
+//    gap - floor >= minDynamicExcess. The gap map's cells keep the per-channel
+//    z = (gap / floor - 1) sqrt(m / 2) over their m terms.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
 // is 100 (1 - mean of z_after / z_before) over the stages where the baseline gap is
 // significant, each stage weighing the same.

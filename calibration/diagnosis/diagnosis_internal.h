@@ -90,20 +90,30 @@ struct Dynamic {
 struct GapSums {
   double num = 0.0, den = 0.0, floor = 0.0;
   long terms = 0;
+  // The significance: the lines' whitened statistic (whitenedLine) against its moments
+  // without model error. Not the ratio num / floor: a few lines at the resonance, where the
+  // interface inputs' noise passes most, carry most of both sums (on the virtual lab's null
+  // sessions 5 of 74 terms), and that ratio scattered 0.45-3.1 between records at the truth.
+  double t2 = 0.0, t2Mean = 0.0, t2Variance = 0.0;
   // The floor of each term: the residual's noise (residualNoise: the part incoherent with
   // the force, which a model's own error does not raise) and `modelForm`, the baseline's
   // discretisation.
   void add(const ResidualSpectra& r, const Eigen::MatrixXd& modelForm) {
-    for (Eigen::Index j = 0; j < r.Srf.rows(); ++j)
-      for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
+    const LineMoments lm = hotellingMoments(r.Srf.rows(), r.nEff);
+    for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
+      for (Eigen::Index j = 0; j < r.Srf.rows(); ++j) {
         num += std::norm(r.Srf(j, i));
         den += std::norm(r.Syf(j, i));
         floor += residualNoise(r, j, i) + modelForm(j, i);
         ++terms;
       }
+      t2 += whitenedLine(r, i, modelForm.col(i));
+      t2Mean += lm.mean, t2Variance += lm.variance;
+    }
   }
   void add(const GapSums& o) {
     num += o.num, den += o.den, floor += o.floor, terms += o.terms;
+    t2 += o.t2, t2Mean += o.t2Mean, t2Variance += o.t2Variance;
     recordZ.push_back(o.z());
   }
   // The z of each record added: the stage's z is their median, so that a gap must show in
@@ -118,7 +128,7 @@ struct GapSums {
   }
   double gap() const { return den > 0 ? num / den : 0.0; }
   double noiseFloor() const { return den > 0 ? floor / den : 0.0; }
-  double z() const { return floor > 0 ? (num / floor - 1.0) * std::sqrt(0.5 * static_cast<double>(terms)) : 0.0; }
+  double z() const { return t2Variance > 0 ? (t2 - t2Mean) / std::sqrt(t2Variance) : 0.0; }
 };
 
 // The fitted unknowns of one dynamic fit: session unknowns (scaled to [0, 1] between

@@ -1,5 +1,6 @@
 #include "calibration/diagnosis/instrument_residual.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -171,12 +172,15 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
       }
     }
   }
+  out.Crr.assign(static_cast<size_t>(nl), Eigen::MatrixXcd::Zero(J, J));
+  Eigen::MatrixXcd RSall(W / 2 + 1, J);  // one segment's residual spectra, every output
   for (size_t s = 0; s < starts_.size(); ++s) {
     const Eigen::VectorXcd& F = F_.col(static_cast<Eigen::Index>(s));
     for (Eigen::Index i = 0; i < nl; ++i) out.Sff[i] += std::norm(F[lines[static_cast<size_t>(i)]]);
     for (Eigen::Index j = 0; j < J; ++j) {
       const Eigen::VectorXd rs = r.row(j).segment(starts_[s], W).transpose().cwiseProduct(window_);
       const Eigen::VectorXcd RS = dsp::rfft(rs, W);
+      RSall.col(j) = RS;
       const auto YSj = YS->col(static_cast<Eigen::Index>(s * static_cast<size_t>(J)) + j);
       const Eigen::VectorXcd SS = YSj - RS;
       for (Eigen::Index i = 0; i < nl; ++i) {
@@ -188,6 +192,10 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
         out.Sss(j, i) += std::norm(SS[q]);
       }
     }
+    for (Eigen::Index i = 0; i < nl; ++i) {
+      const auto v = RSall.row(lines[static_cast<size_t>(i)]);
+      out.Crr[static_cast<size_t>(i)].noalias() += v.transpose() * v.conjugate();
+    }
   }
   out.Srf *= scale_;
   out.Syf *= scale_;
@@ -195,7 +203,40 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
   out.Syy *= scale_;
   out.Sss *= scale_;
   out.Sff *= scale_;
+  for (Eigen::MatrixXcd& c : out.Crr) c *= scale_;
   out.nEff = averages();
+  return out;
+}
+
+double whitenedLine(const ResidualSpectra& s, Eigen::Index i, const Eigen::VectorXd& modelForm) {
+  const Eigen::VectorXcd v = s.Srf.col(i);
+  Eigen::MatrixXcd c = (s.Crr[static_cast<size_t>(i)] * s.Sff[i] - v * v.adjoint()) / std::max(s.nEff - 1.0, 1.0);
+  // As residualNoise: at least 1% of each output's whole S_rr S_ff / (n_eff - 1), where
+  // the residual is nearly all model error and the difference above is rounding.
+  for (Eigen::Index j = 0; j < c.rows(); ++j) {
+    const double all = s.Srr(j, i) * s.Sff[i] / std::max(s.nEff - 1.0, 1.0);
+    c(j, j) = std::max(c(j, j).real(), 0.01 * all) + (modelForm.size() ? modelForm[j] : 0.0);
+  }
+  const Eigen::LDLT<Eigen::MatrixXcd> ldlt(c);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+    double t = 0.0;  // not positive definite (rounding): the outputs as if independent
+    for (Eigen::Index j = 0; j < c.rows(); ++j) t += std::norm(v[j]) / std::max(c(j, j).real(), 1e-300);
+    return t;
+  }
+  return std::max(0.0, (v.adjoint() * ldlt.solve(v))(0, 0).real());
+}
+
+LineMoments hotellingMoments(Eigen::Index outputs, double nEff) {
+  const double J = static_cast<double>(outputs), m = nEff - 1.0;
+  LineMoments out;
+  const double d1 = 2.0 * J, d2 = 2.0 * (m - J + 1.0);
+  if (d2 <= 4.0) {  // too few averages for the F moments: chi-square (C taken as known)
+    out.mean = J, out.variance = J * kHannLineVarianceFactor;
+    return out;
+  }
+  const double a = m * J / (m - J + 1.0);
+  out.mean = a * d2 / (d2 - 2.0);
+  out.variance = a * a * 2.0 * d2 * d2 * (d1 + d2 - 2.0) / (d1 * (d2 - 2.0) * (d2 - 2.0) * (d2 - 4.0)) * kHannLineVarianceFactor;
   return out;
 }
 

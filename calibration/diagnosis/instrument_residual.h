@@ -42,6 +42,7 @@ struct ResidualSpectra {
   Eigen::MatrixXcd Srf;    // outputs x lines: residual x instrument
   Eigen::MatrixXcd Syf;    // measured output x instrument
   Eigen::MatrixXd Srr, Syy, Sss;  // residual, measured and simulated auto-PSD
+  std::vector<Eigen::MatrixXcd> Crr;  // per line: the residual's cross-PSD, outputs x outputs
   Eigen::VectorXd Sff;
   // outputs x lines, when the prediction asks for it: the residual's noise PSD that the
   // channels' own noise gives through the model, S_n,y + sum_c |T_c g_y / g_c|^2 S_n,c
@@ -61,6 +62,29 @@ inline double residualNoise(const ResidualSpectra& s, Eigen::Index j, Eigen::Ind
   const double all = s.Srr(j, i) * s.Sff[i];
   return std::max(all - std::norm(s.Srf(j, i)), 0.01 * all) / std::max(s.nEff - 1.0, 1.0);
 }
+
+// The noise statistic of one Welch line: T^2 = s^H C^-1 s, with s = S_rf over the outputs
+// and C the covariance of its noise, (S_rr S_ff - s s^H) / (n_eff - 1) from the residual's
+// cross-PSD (what is incoherent with the force, as residualNoise), plus `modelForm` (the
+// baseline's discretisation, one per output; may be empty) on the diagonal. The outputs'
+// noise is shared: every output is simulated from the same three noisy interface signals
+// (the identification's time-domain residuals of the rig's two accelerometers correlate at
+// 0.977 at the truth), so summing |S_rf|^2 / N per output counts that noise J times. Without model error and model-form floor,
+// T^2 is complex Hotelling with m = n_eff - 1: see hotellingMoments.
+double whitenedLine(const ResidualSpectra& s, Eigen::Index i, const Eigen::VectorXd& modelForm);
+
+// Hann at 50% overlap: the noise of adjacent Welch lines correlates by -2/3, of the next
+// by 1/6, and |rho|^2 is the correlation of their powers: a sum over lines has this many
+// times the variance of independent ones.
+inline constexpr double kHannLineVarianceFactor = 1.0 + 2.0 * (4.0 / 9.0 + 1.0 / 36.0);
+
+// Mean and variance of one line's T^2 under no model error: (m - J + 1) / (m J) T^2 is
+// F(2J, 2(m - J + 1)) for J outputs (complex Hotelling). The variance includes
+// kHannLineVarianceFactor.
+struct LineMoments {
+  double mean = 0.0, variance = 0.0;
+};
+LineMoments hotellingMoments(Eigen::Index outputs, double nEff);
 
 class InstrumentResidual {
  public:

@@ -1,8 +1,12 @@
 // The diagnosis's dynamic residual against the hull-force instrument: at the true
 // parameters the residual is incoherent with the force (its gap sits at the noise floor
 // estimated from the data, whatever the noise on the interface inputs); a wrong support
-// fixity puts it well above.
+// fixity puts it well above. The whitened statistic that gives the diagnosis its z follows
+// complex Hotelling moments at the truth, whatever the outputs' correlation.
 #include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
 
 #include "calibration/diagnosis/instrument_residual.h"
 #include "core/identification/ident_fixture.h"
@@ -14,10 +18,15 @@ namespace {
 struct Sums {
   double num = 0, floor = 0, den = 0;
   int terms = 0;
+  double z = 0;  // the whitened statistic's, as the diagnosis states a record's significance
 };
 
 Sums sums(const ResidualSpectra& r) {
   Sums s;
+  double t2 = 0, mean = 0, var = 0;
+  const LineMoments lm = hotellingMoments(r.Srf.rows(), r.nEff);
+  for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) t2 += whitenedLine(r, i, {}), mean += lm.mean, var += lm.variance;
+  s.z = (t2 - mean) / std::sqrt(var);
   for (Eigen::Index j = 0; j < r.Srf.rows(); ++j)
     for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
       s.num += std::norm(r.Srf(j, i));
@@ -59,6 +68,19 @@ TEST_F(InstrumentResidualTest, NoisyRecordSitsAtTheNoiseFloorAtTheTruth) {
   EXPECT_LT(ratio, 1.4) << "mean gap / noise floor over " << n << " records";
 }
 
+TEST_F(InstrumentResidualTest, NoisyRecordsWhitenedZIsStandardAtTheTruth) {
+  // The ratio of sums above is carried by the few lines at the resonance, where the inputs'
+  // noise passes most; the whitened statistic counts every line once.
+  std::vector<double> z;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) z.push_back(at(c.record(seed, 10.0), c.truth).z);
+  double mean = 0, var = 0;
+  for (double v : z) mean += v / z.size();
+  for (double v : z) var += (v - mean) * (v - mean) / (z.size() - 1);
+  EXPECT_LT(std::abs(mean), 1.2) << "mean z over 8 records";
+  EXPECT_LT(std::sqrt(var), 1.6) << "sd of z over 8 records";
+  for (double v : z) EXPECT_LT(v, 3.5);
+}
+
 TEST_F(InstrumentResidualTest, WrongFixityIsFarAboveTheFloor) {
   // The floor is the data's (the truth's residual); a wrong model's own S_rr would
   // inflate it, which is why the diagnosis measures every model against one floor.
@@ -66,10 +88,101 @@ TEST_F(InstrumentResidualTest, WrongFixityIsFarAboveTheFloor) {
   p.supportKr *= 1.5;
   const ident::SubstructureRecord rec = c.record(1, 5.0);
   const Sums truth = at(rec, c.truth), wrong = at(rec, p);
-  // Significance as the diagnosis states it: z = (gap / floor - 1) sqrt(m / 2).
-  const double z = (wrong.num / truth.floor - 1.0) * std::sqrt(0.5 * truth.terms);
-  EXPECT_GT(z, 5.0) << "gap / floor " << wrong.num / truth.floor << " over " << truth.terms << " terms";
+  EXPECT_GT(wrong.num / truth.floor, 2.0) << "gap / floor over " << truth.terms << " terms";
   EXPECT_LT(wrong.floor / truth.floor, wrong.num / truth.floor);
+  // Against its own floor, as the diagnosis measures each model: part of a wrong model's
+  // error is incoherent with the force within a Welch line (the resonance moves inside one
+  // 7.8 Hz line) and raises that floor, so the whitened z here is 3.8 where the truth's
+  // floor would give 13.
+  EXPECT_GT(wrong.z, 3.0) << "whitened z (truth " << truth.z << ")";
+}
+
+// Synthetic Welch sums: `segments` independent segments of J residuals correlated at
+// `rho` (the shared interface noise) against one force, for `lines` lines.
+std::vector<double> syntheticT2(Eigen::Index J, int segments, double rho, int lines, std::vector<double>* naive) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, std::sqrt(0.5));
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(J, J, rho);
+  cov.diagonal().setOnes();
+  const Eigen::VectorXd level = Eigen::VectorXd::LinSpaced(J, 1.0, 3.0);  // unequal levels
+  cov = level.asDiagonal() * cov * level.asDiagonal();
+  const Eigen::MatrixXd L = cov.llt().matrixL();
+  std::vector<double> out;
+  for (int l = 0; l < lines; ++l) {
+    ResidualSpectra s;
+    s.Srf = Eigen::MatrixXcd::Zero(J, 1);
+    s.Srr = Eigen::MatrixXd::Zero(J, 1);
+    s.Sff = Eigen::VectorXd::Zero(1);
+    s.Crr.assign(1, Eigen::MatrixXcd::Zero(J, J));
+    for (int k = 0; k < segments; ++k) {
+      Eigen::VectorXcd w(J);
+      for (Eigen::Index j = 0; j < J; ++j) w[j] = {g(rng), g(rng)};
+      const Eigen::VectorXcd r = L.cast<std::complex<double>>() * w;
+      const std::complex<double> f(g(rng), g(rng));
+      s.Srf.col(0) += r * std::conj(f) / double(segments);
+      s.Crr[0] += r * r.adjoint() / double(segments);
+      s.Srr.col(0) += r.cwiseAbs2() / double(segments);
+      s.Sff[0] += std::norm(f) / segments;
+    }
+    s.nEff = segments;
+    out.push_back(whitenedLine(s, 0, {}));
+    if (naive) {
+      double t = 0;
+      for (Eigen::Index j = 0; j < J; ++j) t += std::norm(s.Srf(j, 0)) / residualNoise(s, j, 0);
+      naive->push_back(t);
+    }
+  }
+  return out;
+}
+
+std::pair<double, double> moments(const std::vector<double>& v) {
+  double m = 0, q = 0;
+  for (double x : v) m += x / v.size();
+  for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
+  return {m, q};
+}
+
+TEST(WhitenedLine, FollowsComplexHotellingWhateverTheOutputsCorrelation) {
+  for (const double rho : {0.0, 0.98}) {
+    std::vector<double> naive;
+    const auto [mean, var] = moments(syntheticT2(3, 22, rho, 20000, &naive));
+    const LineMoments lm = hotellingMoments(3, 22);
+    EXPECT_NEAR(mean, lm.mean, 0.03 * lm.mean) << "rho " << rho;
+    EXPECT_NEAR(var, lm.variance / kHannLineVarianceFactor, 0.08 * lm.variance / kHannLineVarianceFactor) << "rho " << rho;
+    // Summed per output, correlated outputs count their shared noise three times: the
+    // variance is far above what three independent terms would have.
+    const double independent = 3.0 * hotellingMoments(1, 22).variance / kHannLineVarianceFactor;
+    const auto [nm, nv] = moments(naive);
+    if (rho > 0.5) {
+      EXPECT_GT(nv, 2.0 * independent) << "per-output sum's variance";
+    } else {
+      EXPECT_NEAR(nv, independent, 0.1 * independent) << "per-output sum's variance";
+    }
+  }
+}
+
+TEST(WhitenedLine, ModelErrorCoherentWithTheForceRaisesIt) {
+  // A residual part proportional to the force: the statistic grows with its square.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, std::sqrt(0.5));
+  ResidualSpectra s;
+  const int segments = 22;
+  s.Srf = Eigen::MatrixXcd::Zero(2, 1);
+  s.Srr = Eigen::MatrixXd::Zero(2, 1);
+  s.Sff = Eigen::VectorXd::Zero(1);
+  s.Crr.assign(1, Eigen::MatrixXcd::Zero(2, 2));
+  for (int k = 0; k < segments; ++k) {
+    const std::complex<double> f(g(rng), g(rng));
+    Eigen::VectorXcd r(2);
+    r << std::complex<double>(g(rng), g(rng)) + 0.5 * f, std::complex<double>(g(rng), g(rng));
+    s.Srf.col(0) += r * std::conj(f) / double(segments);
+    s.Crr[0] += r * r.adjoint() / double(segments);
+    s.Srr.col(0) += r.cwiseAbs2() / double(segments);
+    s.Sff[0] += std::norm(f) / segments;
+  }
+  s.nEff = segments;
+  // |0.5 S_ff|^2 / (S_rr S_ff / n) ~ 0.25 n = 5.5, well above the mean of 2.2.
+  EXPECT_GT(whitenedLine(s, 0, {}), hotellingMoments(2, segments).mean + 2.0);
 }
 
 TEST_F(InstrumentResidualTest, RecordWithoutForceIsRefused) {
