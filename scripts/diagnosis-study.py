@@ -4,7 +4,8 @@ unmodelled effect is known only to the truth file, each diagnosed by `spudlab-cl
 diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink table.
 
     scripts/diagnosis-study.py --cli build/app/cli/spudlab-cli --out /tmp/study \
-        [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2]
+        [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2] \
+        [--min-dynamic-excess F]
     scripts/diagnosis-study.py --tables /tmp/study/study.json   # the tables again
     scripts/diagnosis-study.py ... --effects none --pairs leg_hull_joint+channel_skew,...
 
@@ -122,6 +123,7 @@ def main():
     ap.add_argument("--points", type=int, default=4000)
     ap.add_argument("--noise", type=float, default=5.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--min-dynamic-excess", help="passed to diagnose (default: the CLI's)")
     ap.add_argument("--effects", default=",".join(EFFECTS), help="single-effect cases ('none': only the null cases)")
     ap.add_argument("--pairs", default="", help="two-effect cases: a+b,c+d")
     a = ap.parse_args()
@@ -163,7 +165,8 @@ def main():
         sess = os.path.join(a.out, name)
         run([a.cli, "vlab", cpath, "--out", sess, "--truth", os.path.join(a.out, name + ".truth.json"), "--force"])
         t0 = time.time()
-        out = run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"])
+        extra = ["--min-dynamic-excess", a.min_dynamic_excess] if a.min_dynamic_excess else []
+        out = run([a.cli, "diagnose", sess, "--folds", str(min(4, a.records)), "--jobs", str(a.jobs), "--json"] + extra)
         with open(sess + ".diagnosis.json", "w") as f:  # the whole report, to look into a case later
             f.write(out)
         d = json.loads(out)

@@ -28,6 +28,9 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& /*err*/) {
     for (std::string item; std::getline(in, item, ',');) o.records.push_back(item);
   }
   o.jobs = static_cast<int>(args.integer("jobs", 1));
+  o.minDynamicExcess = args.number("min-dynamic-excess", o.minDynamicExcess);
+  if (!(o.minDynamicExcess >= 0.0 && o.minDynamicExcess < 1.0))
+    throw UsageError{"--min-dynamic-excess is a fraction of the force-to-response transfer energy, from 0 up to (not including) 1"};
   const diag::DiagnosisReport r = diag::diagnose(s, o);
   auto doc = diag::diagnosisJson(r);
   doc["options"] = {{"effects", o.effects}, {"folds", o.folds}, {"seed", o.seed}, {"band_width_hz", o.bandWidthHz},
@@ -74,8 +77,8 @@ int runDiagnose(const CliArgs& args, std::ostream& out, std::ostream& /*err*/) {
 
 const bool registered = registerCommand(
     {"diagnose", "sim-to-real gap diagnosis: where the model disagrees, which effect explains it, held-out shrink",
-     "diagnose SESSION [--effects all|name,...] [--folds K] [--seed S] [--records F1,F2,...] [--jobs J] [--json]",
-     {"json"}, {"effects", "folds", "seed", "jobs", "records"}, &runDiagnose});
+     "diagnose SESSION [--effects all|name,...] [--folds K] [--seed S] [--records F1,F2,...] [--jobs J] [--min-dynamic-excess F] [--json]",
+     {"json"}, {"effects", "folds", "seed", "jobs", "records", "min-dynamic-excess"}, &runDiagnose});
 
 }  // namespace
 }  // namespace spud::cli

@@ -439,6 +439,10 @@ TEST(DiagnoseCli, BadRequestsAreRefusedWithAMessage) {
   r = test::runCli("diagnose " + demo + " --records F01,F2", "&1");
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.out.find("no shaker record labelled 'F01' (the session has F1, F2, F3"), std::string::npos) << r.out;
+  // A percentage where a fraction is asked for.
+  r = test::runCli("diagnose " + demo + " --min-dynamic-excess 1", "&1");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("--min-dynamic-excess is a fraction"), std::string::npos) << r.out;
 }
 
 }  // namespace
