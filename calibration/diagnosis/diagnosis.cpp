@@ -341,7 +341,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   dynStage.noiseFloor = baseHeld.noiseFloor();
   dynStage.z = baseHeld.medianZ();
   dynStage.significant = dynStage.z > o.significanceZ && dynStage.gap - dynStage.noiseFloor >= o.minDynamicExcess;
-  dynStage.details.push_back("held-out records (" + std::to_string(K) + "-fold): relative force-transfer residual " + fmt(dynStage.gap) +
+  dynStage.details.push_back("held-out records (" + std::to_string(K) + "-fold): relative force-transfer residual " + fmt(dynStage.gap) + " (each term weighed by its noise)" +
                              ", noise floor " + fmt(dynStage.noiseFloor) + "; z is the median over the records");
   rep.dynamicGap = dynStage.gap;
   rep.dynamicFloor = dynStage.noiseFloor;

@@ -9,14 +9,15 @@
 //    measurement's standard uncertainty; z = (chi2 - n) / sqrt(2 n); a gap also needs a
 //    relative difference above the stage's resolution (0.5% stiffness, 0.1% frequency).
 //  - dynamic stage (shaker records): the residual of the substructure prediction
-//    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 /
-//    sum |S_yf|^2 (the relative error of the force-to-response transfer), floor = sum of
-//    the noise terms (S_rr S_ff - |S_rf|^2) / (n_eff - 1) / sum |S_yf|^2 (what noise alone
-//    leaves), and z from each Welch line's residual whitened across the outputs by its
+//    cross-correlated with the hull force (instrument_residual.h); gap = sum |S_rf|^2 / N
+//    over sum |S_yf|^2 / N (the relative error of the force-to-response transfer, each
+//    channel-line term weighed by its noise N = (S_rr S_ff - |S_rf|^2) / (n_eff - 1)),
+//    floor = what noise alone leaves of it, and z from each Welch line's residual whitened across the outputs by its
 //    noise covariance (whitenedLine: complex Hotelling T^2, summed over lines against
 //    its mean and variance), the median over the held-out records; a gap also needs
-//    gap - floor >= minDynamicExcess. The gap map's cells keep the per-channel
-//    z = (gap / floor - 1) sqrt(m / 2) over their m terms.
+//    gap - floor >= minDynamicExcess. The gap map's cells (one channel, one band) show the
+//    unweighted ratios; their z sums each term over its own noise against the J = 1
+//    Hotelling moments.
 // A candidate's held-out z is compared with the baseline's on the same data; the shrink
 // is 100 (1 - mean of z_after / z_before) over the stages where the baseline gap is
 // significant, each stage weighing the same.
@@ -44,9 +45,12 @@ struct DiagnosisOptions {
   double significanceZ = 3.0;  // a gap or a shrink below this many noise sigmas is noise
   // Practical significance, beside the statistical one: a shaker-stage gap is a gap only
   // when the excess over the floor exceeds this fraction of the force-to-response transfer
-  // energy (a residual of 0.1% is real at high signal-to-noise but no model error worth a
-  // new effect), and a candidate explains the gap only when it shrinks it by this much.
-  double minDynamicExcess = 0.01;
+  // energy, and a candidate explains the gap only when it shrinks it by minShrinkPct.
+  // Off by default: the 1% it was (659d064) hid null sessions' z of 3, which came from an
+  // overconfident statistic; with the whitened z the nulls sit at -0.5 and that 1% hid a
+  // 65 us skew, a 1600 Hz gyro low-pass and a 20 mm sensor offset that the shaker records
+  // show at z 4-12 (docs/studies/diagnosis-study-session18.md).
+  double minDynamicExcess = 0.0;
   double minShrinkPct = 20.0;
   // Levenberg-Marquardt iterations of each shaker-record fit (3-6 suffice on the demo); a
   // fit that stops at the limit is reported (notes, candidates' warnings).

@@ -86,25 +86,32 @@ struct Dynamic {
   }
 };
 
-// Sums of the dynamic gap over records (ratios of sums, so long records weigh more).
+// Sums of the dynamic gap over records. Each channel-line term weighs by its noise,
+// 1 / N with N = residualNoise + the baseline's discretisation (`modelForm`): the gap is
+// sum |S_rf|^2 / N over sum |S_yf|^2 / N, the floor what noise alone leaves of it. Unweighted,
+// a few lines at the resonance, where the interface inputs' noise passes most, carried
+// both sums (5 of 74 terms on the virtual lab's null sessions): between null records at
+// the truth the ratio gap / floor scattered 0.45-3.1, and a gyro low-pass at z 11 had its
+// gap 4% below its floor. Both stay ratios to the force-to-response transfer energy, so
+// that minDynamicExcess reads the same.
 struct GapSums {
   double num = 0.0, den = 0.0, floor = 0.0;
   long terms = 0;
   // The significance: the lines' whitened statistic (whitenedLine) against its moments
-  // without model error. Not the ratio num / floor: a few lines at the resonance, where the
-  // interface inputs' noise passes most, carry most of both sums (on the virtual lab's null
-  // sessions 5 of 74 terms), and that ratio scattered 0.45-3.1 between records at the truth.
+  // without model error; its outputs share the interface inputs' noise, which the
+  // per-term weights above leave as it is (it scales the gap and its floor alike).
   double t2 = 0.0, t2Mean = 0.0, t2Variance = 0.0;
-  // The floor of each term: the residual's noise (residualNoise: the part incoherent with
-  // the force, which a model's own error does not raise) and `modelForm`, the baseline's
-  // discretisation.
   void add(const ResidualSpectra& r, const Eigen::MatrixXd& modelForm) {
     const LineMoments lm = hotellingMoments(r.Srf.rows(), r.nEff);
+    // E[|S_rf|^2 / N] without model error, N estimated from the same averages.
+    const double termMean = hotellingMoments(1, r.nEff).mean;
     for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
       for (Eigen::Index j = 0; j < r.Srf.rows(); ++j) {
-        num += std::norm(r.Srf(j, i));
-        den += std::norm(r.Syf(j, i));
-        floor += residualNoise(r, j, i) + modelForm(j, i);
+        const double n = residualNoise(r, j, i) + modelForm(j, i);
+        if (!(n > 0.0)) continue;
+        num += std::norm(r.Srf(j, i)) / n;
+        den += std::norm(r.Syf(j, i)) / n;
+        floor += termMean;
         ++terms;
       }
       t2 += whitenedLine(r, i, modelForm.col(i));

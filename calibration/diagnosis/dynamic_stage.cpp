@@ -272,15 +272,27 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
     for (double lo = 0.0; lo < nyq - 1e-9; lo += bandWidth) {
       const double hi = std::min(lo + bandWidth, nyq);
       double num = 0, den = 0, fl = 0, form = 0, rr = 0, yy = 0, ss = 0, coh = 0;
+      // The significance: each term over its own noise, against the J = 1 Hotelling
+      // moments (the unweighted ratio is carried by the cell's resonance lines, as the
+      // stage's was: GapSums).
+      double t = 0, tMean = 0, tVar = 0;
+      const double formShare = floors && cells.size() < floors->size() ? (*floors)[cells.size()].modelFormFloor : 0.0;
       long m = 0;
       for (size_t rec = 0; rec < all.size(); ++rec) {
         const ResidualSpectra& s = all[rec];
+        const LineMoments lm = hotellingMoments(1, s.nEff);
         for (Eigen::Index i = 0; i < s.freqHz.size(); ++i) {
           if (s.freqHz[i] < lo || s.freqHz[i] >= hi) continue;
           num += std::norm(s.Srf(j, i));
           den += std::norm(s.Syf(j, i));
-          fl += residualNoise(s, j, i);
-          if (!fineAll.empty()) form += std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i));
+          const double noise = residualNoise(s, j, i);
+          fl += noise;
+          // This term's discretisation floor: its own, or a hypothesis's share of the
+          // baseline cell's in proportion to the transfer energy.
+          const double f = !fineAll.empty() ? std::norm(s.Srf(j, i) - fineAll[rec].Srf(j, i)) : formShare * std::norm(s.Syf(j, i));
+          form += f;
+          t += std::norm(s.Srf(j, i)) / std::max(noise + f, 1e-300);
+          tMean += lm.mean, tVar += lm.variance;
           rr += s.Srr(j, i), yy += s.Syy(j, i), ss += s.Sss(j, i);
           coh += std::norm(s.Srf(j, i)) / std::max(s.Srr(j, i) * s.Sff[i], 1e-300);
           ++m;
@@ -296,11 +308,10 @@ std::vector<MapCell> gapMap(const Dynamic& d, const std::vector<Applied>& fx, co
       c.psdLogRatio = ss > 0 && yy > 0 ? std::log10(yy / ss) : 0.0;
       c.coherence = coh / static_cast<double>(m);
       // A hypothesis's map keeps the baseline's discretisation part of the floor.
-      if (floors && cells.size() < floors->size()) form = (*floors)[cells.size()].modelFormFloor * den;
       c.modelFormFloor = den > 0 ? form / den : 0.0;
       fl += form;
       c.noiseFloor = den > 0 ? fl / den : 0.0;
-      c.significant = fl > 0 && (num / fl - 1.0) * std::sqrt(0.5 * static_cast<double>(m)) > zSig && c.gap - c.noiseFloor >= minExcess;
+      c.significant = tVar > 0 && (t - tMean) / std::sqrt(tVar) > zSig && c.gap - c.noiseFloor >= minExcess;
       cells.push_back(c);
     }
   return cells;

@@ -352,8 +352,10 @@ TEST(DiagnoseCli, AMovedSensorIsLocatedOnItsChannelWhenTheFixityStageIsTheStrong
 
 // The same sensor 10 mm off with seed 1: every stage stays at its floor (the baseline
 // takes it into support_kr within the spring test's uncertainty), so no effect is claimed;
-// but the map's CH5 cells above the band stand at up to 47 times their floor, and the
-// verdict must say so instead of reporting agreement.
+// but the map's CH5 cells stand above their floor, most of all above the band (up to 47
+// times, 775-800 Hz), and the verdict must say so instead of reporting agreement. (Since
+// session 18 one in-band cell, 275-300 Hz, is significant too, so the sentence no longer
+// says "outside the band".)
 TEST(DiagnoseCli, ANoneVerdictSaysWhereTheMapStillDisagreesBeyondTheBand) {
   const fs::path dir = test::processTempDir("diagnose-sp1");
   const json d = diagnose(vlabSession(dir, "{" + kCh5Moved10mm + "}", 1, 1).string() +
@@ -362,7 +364,14 @@ TEST(DiagnoseCli, ANoneVerdictSaysWhereTheMapStillDisagreesBeyondTheBand) {
   EXPECT_EQ(v["effect"], "none") << v["sentence"];
   const std::string said = v["sentence"].get<std::string>();
   EXPECT_NE(said.find("The gap map does, on CH5"), std::string::npos) << said;
-  EXPECT_NE(said.find("outside the 200-500 Hz band"), std::string::npos) << said;
+  const json* worst = nullptr;
+  for (const json& c : d["baseline"]["map"])
+    if (c["significant"].get<bool>() && (!worst || c["gap"].get<double>() / c["noise_floor"].get<double>() >
+                                                       (*worst)["gap"].get<double>() / (*worst)["noise_floor"].get<double>()))
+      worst = &c;
+  ASSERT_NE(worst, nullptr);
+  EXPECT_EQ((*worst)["channel"], "CH5");
+  EXPECT_GE((*worst)["band_hz"][0].get<double>(), 500.0) << worst->dump();
   fs::remove_all(dir);
 }
 

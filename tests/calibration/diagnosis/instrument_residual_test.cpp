@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "calibration/diagnosis/diagnosis_internal.h"
 #include "calibration/diagnosis/instrument_residual.h"
 #include "core/identification/ident_fixture.h"
 #include "core/util/error.h"
@@ -79,6 +80,37 @@ TEST_F(InstrumentResidualTest, NoisyRecordsWhitenedZIsStandardAtTheTruth) {
   EXPECT_LT(std::abs(mean), 1.2) << "mean z over 8 records";
   EXPECT_LT(std::sqrt(var), 1.6) << "sd of z over 8 records";
   for (double v : z) EXPECT_LT(v, 3.5);
+}
+
+TEST_F(InstrumentResidualTest, NoiseWeightedGapSitsAtItsFloorAtTheTruthWithLessScatter) {
+  // The diagnosis's stage gap (GapSums) weighs each term by its noise; unweighted, the
+  // resonance lines carry the sums.
+  std::vector<double> weighted, plain;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const InstrumentResidual ir(c.record(seed, 10.0), ResidualOptions{});
+    DynamicPrediction d;
+    d.model = &model;
+    d.parameters = c.truth;
+    const ResidualSpectra r = ir.spectra(d, 200.0, 500.0);
+    diag::detail::GapSums g;
+    g.add(r, Eigen::MatrixXd::Zero(r.Srf.rows(), r.Srf.cols()));
+    weighted.push_back(g.gap() / g.noiseFloor());
+    const Sums u = sums(r);
+    plain.push_back(u.num / u.floor);
+  }
+  const auto spread = [](const std::vector<double>& v) {
+    double m = 0, q = 0;
+    for (double x : v) m += x / v.size();
+    for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
+    return std::pair{m, std::sqrt(q)};
+  };
+  const auto [wm, ws] = spread(weighted);
+  const auto [pm, ps] = spread(plain);
+  // Both means are 1.14-1.15 here (no model-form floor is given; the diagnosis adds the
+  // baseline's discretisation), the scatter 0.14 against 0.32.
+  EXPECT_NEAR(wm, 1.0, 0.25) << "mean noise-weighted gap / floor over 8 records";
+  EXPECT_NEAR(wm, pm, 0.1) << "weighted and unweighted means";
+  EXPECT_LT(ws, ps) << "scatter weighted " << ws << ", unweighted " << ps;
 }
 
 TEST_F(InstrumentResidualTest, WrongFixityIsFarAboveTheFloor) {
