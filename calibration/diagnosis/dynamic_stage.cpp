@@ -243,7 +243,8 @@ std::string convergenceNote(const FitResult& fit, const std::string& what) {
 
 GapSums dynamicGap(const Dynamic& d, const std::vector<int>& recs, const std::vector<Applied>& fx, const ident::SubstructureParameters& p) {
   std::shared_ptr<ident::ReducedSubstructure> keep;
-  const DynamicPrediction pred = d.prediction(fx, p, keep);
+  DynamicPrediction pred = d.prediction(fx, p, keep);
+  pred.crossSpectra = true;
   GapSums g;
   for (int r : recs) {
     GapSums one;

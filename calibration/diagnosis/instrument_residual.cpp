@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <numbers>
 
 #include "core/dsp/fft.h"
@@ -172,7 +173,7 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
       }
     }
   }
-  out.Crr.assign(static_cast<size_t>(nl), Eigen::MatrixXcd::Zero(J, J));
+  if (m.crossSpectra) out.Crr.assign(static_cast<size_t>(nl), Eigen::MatrixXcd::Zero(J, J));
   Eigen::MatrixXcd RSall(W / 2 + 1, J);  // one segment's residual spectra, every output
   for (size_t s = 0; s < starts_.size(); ++s) {
     const Eigen::VectorXcd& F = F_.col(static_cast<Eigen::Index>(s));
@@ -192,7 +193,7 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
         out.Sss(j, i) += std::norm(SS[q]);
       }
     }
-    for (Eigen::Index i = 0; i < nl; ++i) {
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(out.Crr.size()); ++i) {
       const auto v = RSall.row(lines[static_cast<size_t>(i)]);
       out.Crr[static_cast<size_t>(i)].noalias() += v.transpose() * v.conjugate();
     }
@@ -209,6 +210,7 @@ ResidualSpectra InstrumentResidual::spectra(const DynamicPrediction& m, double l
 }
 
 double whitenedLine(const ResidualSpectra& s, Eigen::Index i, const Eigen::VectorXd& modelForm) {
+  if (static_cast<size_t>(i) >= s.Crr.size()) throw std::logic_error("whitenedLine: spectra made without DynamicPrediction::crossSpectra");
   const Eigen::VectorXcd v = s.Srf.col(i);
   Eigen::MatrixXcd c = (s.Crr[static_cast<size_t>(i)] * s.Sff[i] - v * v.adjoint()) / std::max(s.nEff - 1.0, 1.0);
   // As residualNoise: at least 1% of each output's whole S_rr S_ff / (n_eff - 1), where

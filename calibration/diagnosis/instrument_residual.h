@@ -34,6 +34,7 @@ struct DynamicPrediction {
   ident::SubstructureParameters parameters;
   std::function<std::complex<double>(int row, double omega)> gain;  // empty: 1
   bool predictNoise = false;  // fill ResidualSpectra::Snn
+  bool crossSpectra = false;  // fill ResidualSpectra::Crr (the gap's z; the fits do not need it)
 };
 
 // Welch spectra of the residual over a band (the residual is band-limited to it).
@@ -42,7 +43,7 @@ struct ResidualSpectra {
   Eigen::MatrixXcd Srf;    // outputs x lines: residual x instrument
   Eigen::MatrixXcd Syf;    // measured output x instrument
   Eigen::MatrixXd Srr, Syy, Sss;  // residual, measured and simulated auto-PSD
-  std::vector<Eigen::MatrixXcd> Crr;  // per line: the residual's cross-PSD, outputs x outputs
+  std::vector<Eigen::MatrixXcd> Crr;  // per line, when asked: the residual's cross-PSD, outputs x outputs
   Eigen::VectorXd Sff;
   // outputs x lines, when the prediction asks for it: the residual's noise PSD that the
   // channels' own noise gives through the model, S_n,y + sum_c |T_c g_y / g_c|^2 S_n,c

@@ -47,6 +47,7 @@ class InstrumentResidualTest : public ::testing::Test {
     DynamicPrediction d;
     d.model = &model;
     d.parameters = p;
+    d.crossSpectra = true;
     return sums(ir.spectra(d, 200.0, 500.0));
   }
 };
@@ -91,6 +92,7 @@ TEST_F(InstrumentResidualTest, NoiseWeightedGapSitsAtItsFloorAtTheTruthWithLessS
     DynamicPrediction d;
     d.model = &model;
     d.parameters = c.truth;
+    d.crossSpectra = true;
     const ResidualSpectra r = ir.spectra(d, 200.0, 500.0);
     diag::detail::GapSums g;
     g.add(r, Eigen::MatrixXd::Zero(r.Srf.rows(), r.Srf.cols()));
