@@ -24,10 +24,9 @@ struct Sums {
 
 Sums sums(const ResidualSpectra& r) {
   Sums s;
-  double t2 = 0, mean = 0, var = 0;
-  const LineMoments lm = hotellingMoments(r.Srf.rows(), r.nEff);
-  for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) t2 += whitenedLine(r, i, {}), mean += lm.mean, var += lm.variance;
-  s.z = (t2 - mean) / std::sqrt(var);
+  detail::GapSums g;
+  g.add(r, Eigen::MatrixXd::Zero(r.Srf.rows(), r.Srf.cols()));
+  s.z = g.z();
   for (Eigen::Index j = 0; j < r.Srf.rows(); ++j)
     for (Eigen::Index i = 0; i < r.Srf.cols(); ++i) {
       s.num += std::norm(r.Srf(j, i));
@@ -36,6 +35,14 @@ Sums sums(const ResidualSpectra& r) {
       ++s.terms;
     }
   return s;
+}
+
+// Mean and sample variance.
+std::pair<double, double> moments(const std::vector<double>& v) {
+  double m = 0, q = 0;
+  for (double x : v) m += x / v.size();
+  for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
+  return {m, q};
 }
 
 class InstrumentResidualTest : public ::testing::Test {
@@ -75,9 +82,7 @@ TEST_F(InstrumentResidualTest, NoisyRecordsWhitenedZIsStandardAtTheTruth) {
   // noise passes most; the whitened statistic counts every line once.
   std::vector<double> z;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) z.push_back(at(c.record(seed, 10.0), c.truth).z);
-  double mean = 0, var = 0;
-  for (double v : z) mean += v / z.size();
-  for (double v : z) var += (v - mean) * (v - mean) / (z.size() - 1);
+  const auto [mean, var] = moments(z);
   EXPECT_LT(std::abs(mean), 1.2) << "mean z over 8 records";
   EXPECT_LT(std::sqrt(var), 1.6) << "sd of z over 8 records";
   for (double v : z) EXPECT_LT(v, 3.5);
@@ -94,20 +99,15 @@ TEST_F(InstrumentResidualTest, NoiseWeightedGapSitsAtItsFloorAtTheTruthWithLessS
     d.parameters = c.truth;
     d.crossSpectra = true;
     const ResidualSpectra r = ir.spectra(d, 200.0, 500.0);
-    diag::detail::GapSums g;
+    detail::GapSums g;
     g.add(r, Eigen::MatrixXd::Zero(r.Srf.rows(), r.Srf.cols()));
     weighted.push_back(g.gap() / g.noiseFloor());
     const Sums u = sums(r);
     plain.push_back(u.num / u.floor);
   }
-  const auto spread = [](const std::vector<double>& v) {
-    double m = 0, q = 0;
-    for (double x : v) m += x / v.size();
-    for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
-    return std::pair{m, std::sqrt(q)};
-  };
-  const auto [wm, ws] = spread(weighted);
-  const auto [pm, ps] = spread(plain);
+  const auto [wm, wv] = moments(weighted);
+  const auto [pm, pv] = moments(plain);
+  const double ws = std::sqrt(wv), ps = std::sqrt(pv);
   // Both means are 1.14-1.15 here (no model-form floor is given; the diagnosis adds the
   // baseline's discretisation), the scatter 0.14 against 0.32.
   EXPECT_NEAR(wm, 1.0, 0.25) << "mean noise-weighted gap / floor over 8 records";
@@ -167,13 +167,6 @@ std::vector<double> syntheticT2(Eigen::Index J, int segments, double rho, int li
     }
   }
   return out;
-}
-
-std::pair<double, double> moments(const std::vector<double>& v) {
-  double m = 0, q = 0;
-  for (double x : v) m += x / v.size();
-  for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
-  return {m, q};
 }
 
 TEST(WhitenedLine, FollowsComplexHotellingWhateverTheOutputsCorrelation) {
