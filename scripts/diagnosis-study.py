@@ -63,13 +63,15 @@ def truth_value(effect, block):
 # test of the diagnosis's location: the shaker stage's channels for a channel's own
 # effect; the instrumented substructure (the shaker stage, or a static/impact stage with
 # the shaker records disagreeing too) for changes below the interface; outside it for
-# the hull and its joints; the impact stage for a damping law.
+# the hull and its joints; the impact stage for a damping law. A joint at the support pivot
+# also counts when the location names the pivot as the one place inside the substructure
+# that its fit cannot see.
 LOCATION = {
     "channel_skew": ("channel", "CH5"),
     "sensor_position": ("channel", "CH5"),
     "sensor_dynamics": ("channel", "CH4"),  # the gyro
     "sensor_mass": ("substructure", None),
-    "leg_support_joint": ("substructure", None),
+    "leg_support_joint": ("pivot", None),
     "support_translation": ("substructure", None),
     "leg_hull_joint": ("outside", None),
     "hull_mass": ("outside", None),
@@ -89,8 +91,12 @@ def located(effect, loc):
         # (explained_at: the candidates' patterns projected on the gap) name the channel.
         named = re.search(r"\b" + what + r"'s\b", loc.get("explained_at", "")) is not None
         return loc["stage"] == "dynamic" and (what in loc.get("channels", []) or named)
-    if kind == "substructure":
-        return loc["stage"] == "dynamic" or "substructure response disagrees too" in region
+    if kind in ("substructure", "pivot"):
+        # A joint in series with the support spring, which the shaker fit absorbs in
+        # support_kr, may also be named as the support-pivot alternative of a gap the
+        # shaker records do not see.
+        return (loc["stage"] == "dynamic" or "substructure response disagrees too" in region
+                or (kind == "pivot" and "support pivot" in region))
     if kind == "outside":
         return loc["stage"] in ("static", "impact") and "outside the instrumented substructure" in region
     return loc["stage"] == what

@@ -38,7 +38,17 @@ std::string joined(const std::vector<std::string>& v) {
   return out;
 }
 
-GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std::vector<StageGap>& stages) {
+// What the shaker fit cannot see of its own support: a compliance in series with the spring
+// only lowers the support_kr it fits, so it shows in the fixity stage alone, and only beyond
+// the shift that stage flags.
+struct PivotResolution {
+  double springKr = 0.0;       // the spring test's, N m/rad
+  double shakerKr = 0.0;       // the shaker records' (the baseline fit)
+  double smallestShift = 0.0;  // smallestFlaggedFixityShift, N m/rad
+};
+
+GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std::vector<StageGap>& stages,
+                   const std::optional<PivotResolution>& pivot) {
   GapLocation loc;
   std::map<std::string, double> byChannel;
   double total = 0.0;
@@ -67,11 +77,24 @@ GapLocation locate(const Session& s, const std::vector<MapCell>& map, const std:
     const bool dynamicData = std::any_of(stages.begin(), stages.end(), [](const StageGap& g) { return g.stage == "dynamic" && g.measurements > 0; });
     if (!loc.stage.empty() && !dynamicData)
       loc.region = "the " + loc.stage + " stage disagrees; without shaker records the instrumented substructure cannot be told from the rest of the rig";
-    else if (!loc.stage.empty())
-      loc.region = dynamicGap ? "the " + loc.stage + " stage disagrees most; the shaker records' substructure response disagrees too (see the map and the fixity stage)"
-                              : "outside the instrumented substructure: the " + loc.stage +
-                                    " stage disagrees while the shaker records' substructure response is at the noise floor (legs above the "
-                                    "interface, leg joints, hull or supports of the other legs)";
+    else if (!loc.stage.empty() && dynamicGap)
+      loc.region = "the " + loc.stage + " stage disagrees most; the shaker records' substructure response disagrees too (see the map and the fixity stage)";
+    else if (!loc.stage.empty()) {
+      loc.region = "outside the instrumented substructure: the " + loc.stage +
+                   " stage disagrees while the shaker records' substructure response is at the noise floor (legs above the "
+                   "interface, leg joints, hull or supports of the other legs)";
+      // The largest joint the fixity stage would not flag against the shift it saw: its
+      // upper confidence bound. Delta / kr = x / (1 + x) for a compliance x times the spring's.
+      const double shift = pivot ? pivot->springKr - pivot->shakerKr + pivot->smallestShift : 0.0;
+      if (pivot && shift > 0.0 && shift < pivot->springKr) {
+        const double f = shift / pivot->springKr, x = f / (1.0 - f);
+        const int leg = s.identification->substructure.leg;
+        loc.region += "; or at leg " + s.rig.legs[static_cast<size_t>(leg)].id +
+                      "'s support pivot: the shaker records' support_kr (" + fmt(pivot->shakerKr) +
+                      " N m/rad) allows a joint in series with the spring of up to " + fmt(100.0 * x) +
+                      "% of its compliance (the fixity stage flags a shift of " + fmt(pivot->smallestShift) + " N m/rad)";
+      }
+    }
     return loc;
   }
   loc.stage = "dynamic";
@@ -354,7 +377,9 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   const StageGap baseStatic = staticStage(s.rig, sd, o.significanceZ), baseImpact = impactStage(s.rig, sd, o.significanceZ);
   rep.stages = {baseStatic, baseImpact, dynStage};
   if (haveDynamic && sd.springKr) rep.stages.push_back(fixityStage(baseAll.p.supportKr, baseAll.krSe, sd, o.significanceZ));
-  rep.location = locate(s, rep.map, rep.stages);
+  std::optional<PivotResolution> pivot;
+  if (haveDynamic && sd.springKr) pivot = PivotResolution{sd.springKr->first, baseAll.p.supportKr, smallestFlaggedFixityShift(baseAll.krSe, sd, o.significanceZ)};
+  rep.location = locate(s, rep.map, rep.stages, pivot);
 
   Baseline base;
   base.session = &s;

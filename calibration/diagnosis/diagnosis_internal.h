@@ -246,6 +246,12 @@ StageGap stageFrom(Stage st, const StageResiduals& res, double zSig);
 StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig);
+// The fixity stage's 1-sigma: the spring test's and the shaker fit's standard errors together.
+double fixityUncertainty(double krSe, const StageData& d);
+// The smallest |support_kr from the shaker records - the spring test's| the fixity stage
+// calls significant (N m/rad): what a change the shaker fit absorbs into support_kr must
+// exceed to be seen at all.
+double smallestFlaggedFixityShift(double krSe, const StageData& d, double zSig);
 StageGap stageOf(Stage st, const RigSpec& rig, const StageData& d, double zSig);
 RigSpec rigWith(const Session& s, const std::vector<Applied>& fx);
 

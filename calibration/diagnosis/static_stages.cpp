@@ -138,9 +138,21 @@ StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig) { retu
 
 // The shaker records' support fixity against the spring test (never used in their fit):
 // a fixity far from the static value is a gap signal of its own.
+double fixityUncertainty(double krSe, const StageData& d) { return d.springKr ? std::hypot(d.springKr->second, krSe) : 0.0; }
+
+double smallestFlaggedFixityShift(double krSe, const StageData& d, double zSig) {
+  // chiStage's test for one measurement r^2: survival < 1e-3 and (r^2 - 1) / sqrt(2) > zSig.
+  double lo = 0.0, hi = 1e3;
+  for (int i = 0; i < 200; ++i) {
+    const double r2 = 0.5 * (lo + hi);
+    (cal::chiSquareSurvival(r2, 1.0) < 1e-3 ? hi : lo) = r2;
+  }
+  return std::sqrt(std::max(hi, 1.0 + zSig * std::sqrt(2.0))) * fixityUncertainty(krSe, d);
+}
+
 StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig) {
   if (!d.springKr) return chiStage("fixity", {}, {}, zSig);
-  const double u = std::hypot(d.springKr->second, krSe);
+  const double u = fixityUncertainty(krSe, d);
   return chiStage("fixity", {(krDynamic - d.springKr->first) / u},
                   {"support " + d.springName + " kr from the shaker records " + fmt(krDynamic) + " +- " + fmt(krSe) +
                    " N m/rad, spring test " + fmt(d.springKr->first) + " +- " + fmt(d.springKr->second) + " N m/rad"},

@@ -69,6 +69,10 @@ TEST(DiagnoseCli, DemoCampaignsHullJointIsFoundFromTheStaticAndImpactStages) {
       << d["baseline"]["location"].dump();
   EXPECT_NE(d["baseline"]["location"]["explained_at"].get<std::string>().find("the legs and the hull"), std::string::npos)
       << d["baseline"]["location"].dump();
+  // The one place inside the substructure its fit cannot see: a joint in series with its
+  // support spring, absorbed in support_kr, bounded by the fixity stage.
+  EXPECT_NE(d["baseline"]["location"]["region"].get<std::string>().find("support pivot"), std::string::npos)
+      << d["baseline"]["location"].dump();
   const json& c = candidate(d, "leg_hull_joint");
   EXPECT_NEAR(c["parameters"]["kr"].get<double>(), 1e4, 0.25e4);
   EXPECT_FALSE(c["stage_z_after"].contains("dynamic"));

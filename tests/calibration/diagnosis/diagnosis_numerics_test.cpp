@@ -3,9 +3,12 @@
 // passing as a converged result; with the normal limit the demo's fits all converge.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 
 #include "calibration/diagnosis/diagnosis.h"
+#include "calibration/diagnosis/diagnosis_internal.h"
 #include "core/session/session.h"
 #include "support/expect_close.h"
 
@@ -37,6 +40,23 @@ TEST(DiagnosisNumerics, AFitStoppedAtItsIterationLimitIsReported) {
   for (const CandidateResult& c : full.candidates) EXPECT_TRUE(c.warnings.empty()) << c.name() << ": " << c.warnings.front();
   o.fitIterations = 0;
   EXPECT_THROW(diagnose(s, o), InputError);
+}
+
+// The shift the location's support-pivot clause quotes is the fixity stage's own threshold:
+// just above it the stage is significant, just below it is not (either sign).
+TEST(DiagnosisNumerics, TheSmallestFlaggedFixityShiftIsTheFixityStagesThreshold) {
+  detail::StageData d;
+  d.springKr = std::make_pair(550.0, 2.0);
+  const double krSe = 2.5, zSig = 3.0;
+  const double shift = detail::smallestFlaggedFixityShift(krSe, d, zSig);
+  // One measurement: chi-square survival 1e-3 at r^2 = 10.83 binds before z = 3 (r^2 = 5.24).
+  EXPECT_NEAR(shift / detail::fixityUncertainty(krSe, d), std::sqrt(10.828), 1e-3);
+  for (const double sign : {-1.0, 1.0}) {
+    EXPECT_TRUE(detail::fixityStage(550.0 + sign * 1.001 * shift, krSe, d, zSig).significant);
+    EXPECT_FALSE(detail::fixityStage(550.0 + sign * 0.999 * shift, krSe, d, zSig).significant);
+  }
+  d.springKr.reset();
+  EXPECT_EQ(detail::smallestFlaggedFixityShift(krSe, d, zSig), 0.0);
 }
 
 }  // namespace
