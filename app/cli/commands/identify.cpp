@@ -1,10 +1,13 @@
 // spudlab-cli identify: substructural identification of the instrumented leg's support
 // fixity (and Rayleigh damping) from the session's shaker records, record by record, in
 // the time or the frequency domain (issue 6).
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -189,44 +192,67 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
   // --pool: one identification of all chosen records together (identifyRecords), their
   // spectra pooled in the frequency domain; it is one "record" of the output.
   const bool pool = args.flag("pool");
-  std::vector<acq::LoadedRecord> pooled;
   std::vector<std::string> chosenLabels;
   for (size_t i : chosen) chosenLabels.push_back(s.dynamicTests[i].label);
   const std::string pooledLabel = ident::jointLabel(chosenLabels);  // as identifyRecords labels the pooled result
-  auto load = [&](size_t i) {
-    acq::LoadedRecord l = setup.load(i);
-    for (const std::string& w : l.warnings) {
-      warnings.push_back(w);
-      err << "warning: " << w << "\n";
-    }
-    return l;
+  // One identification per slot: a record, or all chosen records when pooled. Slots come
+  // from the checkpoint or are identified; records are independent, so with --jobs J they
+  // run J at a time, each with one GA thread (no barrier per generation; each record's
+  // result does not depend on its thread count, so the output is the same either way).
+  struct Slot {
+    std::vector<size_t> indices;  // session records
+    std::string label;
+    std::optional<json> result;
+    json warnings = json::array();  // the document's, in slot order whatever the finishing order
   };
-  for (size_t i : chosen) {
-    if (pool) {
-      pooled.push_back(load(i));
-      if (i != chosen.back()) continue;
-    }
-    if (const auto it = done.find(pool ? pooledLabel : s.dynamicTests[i].label); it != done.end()) {
-      records.push_back(it->second);
-      krs.push_back(it->second["parameters"]["support_kr"].get<double>());
+  std::vector<Slot> slots;
+  if (pool) slots.push_back({chosen, pooledLabel, std::nullopt});
+  else
+    for (size_t i : chosen) slots.push_back({{i}, s.dynamicTests[i].label, std::nullopt});
+  for (Slot& sl : slots)
+    if (const auto it = done.find(sl.label); it != done.end()) {
+      sl.result = it->second;
       resumed.push_back(it->first);
-      for (const json& w : it->second.value("warnings", json::array())) warnings.push_back(w);
+      sl.warnings = it->second.value("warnings", json::array());
       err << "identify: " << it->first << " taken from the checkpoint " << *checkpoint << "\n";
-      continue;
     }
-    if (!pool) pooled.assign(1, load(i));
+  std::vector<size_t> pending;
+  for (size_t k = 0; k < slots.size(); ++k)
+    if (!slots[k].result) pending.push_back(k);
+  const int jobs = opt.ga.threads;
+  const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(pending.size())));
+  ident::IdentifyOptions recordOpt = opt;
+  recordOpt.ga.threads = std::max(1, jobs / workers);
+  std::mutex mutex;  // err, warnings, slots and the checkpoint
+  auto finished = [&] {
+    records = json::array();
+    for (const Slot& sl : slots)
+      if (sl.result) records.push_back(*sl.result);
+    saveCheckpoint();
+  };
+  auto identifySlot = [&](Slot& sl) {
+    std::vector<acq::LoadedRecord> loaded;
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      for (size_t i : sl.indices) {
+        loaded.push_back(setup.load(i));
+        for (const std::string& w : loaded.back().warnings) {
+          sl.warnings.push_back(w);
+          err << "warning: " << w << "\n";
+        }
+      }
+    }
     std::vector<const ident::SubstructureRecord*> recs;
     json files = json::array(), resolution = json::object();
-    for (const acq::LoadedRecord& l : pooled) {
+    for (const acq::LoadedRecord& l : loaded) {
       recs.push_back(&l.record);
       for (const auto& [channel, db] : l.quantisationSnrDb)
         resolution[channel] = resolution.contains(channel) ? std::min(resolution[channel].get<double>(), db) : db;
     }
-    for (size_t k : pool ? chosen : std::vector<size_t>{i}) files.push_back(s.dynamicTests[k].record);
-    const std::string recordLabel = pool ? pooledLabel : s.dynamicTests[i].label;
+    for (size_t k : sl.indices) files.push_back(s.dynamicTests[k].record);
     const ident::ProgressFn pf = [&](const ident::GenerationReport& g) {
       if (progress) {
-        json line{{"record", recordLabel}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
+        json line{{"record", sl.label}, {"run", g.run}, {"generation", g.generation}, {"best_fitness", g.bestFitness},
                   {"mean_fitness", g.meanFitness}, {"evaluations", g.evaluations}};
         json best, lim;
         for (size_t k = 0; k < unknowns.size(); ++k) {
@@ -237,22 +263,52 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
         }
         line["best"] = best;
         line["limits"] = lim;
+        const std::lock_guard<std::mutex> lock(mutex);
         err << line.dump() << "\n";
       }
       return true;
     };
-    const ident::RecordIdentification r = ident::identifyRecords(setup.model(), recs, start, unknowns, opt, pf);
+    const ident::RecordIdentification r = ident::identifyRecords(setup.model(), recs, start, unknowns, recordOpt, pf);
+    const std::lock_guard<std::mutex> lock(mutex);
     for (const std::string& w : r.warnings) {
-      warnings.push_back(w);
+      sl.warnings.push_back(w);
       err << "warning: " << w << "\n";
     }
-    krs.push_back(r.parameters.supportKr);
-    records.push_back({{"label", r.label}, {"record", pool ? files : files[0]}, {"parameters", parametersJson(r.parameters)},
-                       {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
-                       {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
-                       {"polished", r.polished}, {"polish_message", r.polishMessage}, {"warnings", r.warnings},
-                       {"quantisation_snr_db", resolution}});
-    saveCheckpoint();
+    sl.result = json{{"label", r.label}, {"record", pool ? files : files[0]}, {"parameters", parametersJson(r.parameters)},
+                     {"std_errors", r.stdErrors}, {"correlations", r.correlations}, {"at_bound", r.atBound},
+                     {"unidentifiable", r.unidentifiable}, {"fitness", r.fitness}, {"evaluations", r.evaluations},
+                     {"polished", r.polished}, {"polish_message", r.polishMessage}, {"warnings", r.warnings},
+                     {"quantisation_snr_db", resolution}};
+    finished();
+  };
+  // Workers take the next pending slot in order; the first failure stops the others from
+  // starting one (what finished is already in the checkpoint) and is rethrown here.
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (size_t k; (k = next.fetch_add(1)) < pending.size();) {
+      try {
+        identifySlot(slots[pending[k]]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = pending.size();
+      }
+    }
+  };
+  if (workers == 1) {
+    work();
+  } else {
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) threads.emplace_back(work);
+    for (std::thread& t : threads) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  records = json::array();
+  for (const Slot& sl : slots) {
+    records.push_back(*sl.result);
+    krs.push_back((*sl.result)["parameters"]["support_kr"].get<double>());
+    for (const json& w : sl.warnings) warnings.push_back(w);
   }
   const ident::ParameterSummary sum = ident::summarize(krs, start.supportKr);
   json doc{{"domain", domain}, {"optimizer", optimizer}, {"polish", opt.polish}, {"seed", opt.ga.seed}, {"unknowns", unk}, {"records", records},

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -125,6 +127,34 @@ TEST(IdentifyCheckpoint, OtherSettingsOrABrokenFileAreRefusedAndLeftAsTheyWere) 
   EXPECT_EQ(broken.rc, 1);
   EXPECT_NE(broken.out.find("not valid JSON"), std::string::npos) << broken.out;
   EXPECT_EQ(test::slurp(ckpt), "{\"settings\": {");
+}
+
+// --jobs 2 identifies two records at a time: the document, the checkpoint and the progress
+// stream's lines per record are those of the serial run (each record's search does not
+// depend on its thread count, and the records are put back in the chosen order).
+TEST(IdentifyJobs, RecordsIdentifiedInParallelGiveTheSerialDocumentAndCheckpoint) {
+  const fs::path dir = test::processTempDir("checkpoint");
+  std::map<int, json> docs, ckpts;
+  std::map<int, std::map<std::string, int>> lines;
+  for (const int jobs : {1, 2}) {
+    const fs::path ckpt = dir / ("jobs" + std::to_string(jobs) + ".json"), progress = dir / ("jobs" + std::to_string(jobs) + ".progress");
+    fs::remove(ckpt);
+    const auto r = test::runCli("identify " + kDemo + " --records F1,F2,F3,F4,F5" + kBudget + " --jobs " + std::to_string(jobs) +
+                                    " --progress --checkpoint " + ckpt.string() + " --json",
+                                progress.string());
+    ASSERT_EQ(r.rc, 0) << r.out;
+    docs[jobs] = json::parse(r.out);
+    docs[jobs].erase("elapsed_s");
+    docs[jobs].erase("checkpoint");
+    ckpts[jobs] = json::parse(test::slurp(ckpt))["records"];
+    std::ifstream in(progress);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line.front() == '{') ++lines[jobs][json::parse(line)["record"].get<std::string>()];
+  }
+  EXPECT_EQ(docs[1], docs[2]);
+  EXPECT_EQ(ckpts[1], ckpts[2]);
+  EXPECT_EQ(lines[1], lines[2]);
+  EXPECT_EQ(lines[2].size(), 5u);
 }
 
 }  // namespace
