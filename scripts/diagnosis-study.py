@@ -4,7 +4,7 @@ unmodelled effect is known only to the truth file, each diagnosed by `spudlab-cl
 diagnose`; prints the confusion matrix (true effect -> verdict) and the shrink table.
 
     scripts/diagnosis-study.py --cli build/app/cli/spudlab-cli --out /tmp/study \
-        [--magnitudes 0,1,2] [--seeds 1,2] [--records 4] [--points 4000] [--jobs 2] \
+        [--magnitudes 0,1,2] [--seeds 1,2] [--records 10] [--points 4000] [--jobs 2] \
         [--min-dynamic-excess F]
     scripts/diagnosis-study.py --tables /tmp/study/study.json   # the tables again
     scripts/diagnosis-study.py ... --effects none --pairs leg_hull_joint+channel_skew,...
@@ -125,7 +125,9 @@ def main():
     ap.add_argument("--tables", help="print the tables of an earlier run's study.json and stop")
     ap.add_argument("--magnitudes", default="1")
     ap.add_argument("--seeds", default="1")
-    ap.add_argument("--records", type=int, default=4)
+    # The campaign's ten force signals (issue 8: "k-fold over the ten force signals"); the
+    # studies up to session 18 used 4, which left the fixity criterion to the scatter.
+    ap.add_argument("--records", type=int, default=10)
     ap.add_argument("--points", type=int, default=4000)
     ap.add_argument("--noise", type=float, default=5.0)
     ap.add_argument("--jobs", type=int, default=2)
