@@ -183,7 +183,7 @@ def main():
         # The fitted parameters of the hypothesis the verdict names, per effect.
         named = d["candidates"][0] if d["candidates"] else {}
         if "+" in v["effect"] and d.get("pairs"):
-            named = d["pairs"][0]
+            named = next((p for p in d["pairs"] if p["effect"] == v["effect"]), d["pairs"][0])
         value = None
         if named and blocks and normalised(v["effect"]) == true:
             value = {base_effect(k.split(".")[0]) if "." in k else base_effect(named["effect"]): x

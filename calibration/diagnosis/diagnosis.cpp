@@ -533,8 +533,18 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     }
     return rep;
   }
-  if (!rep.pairs.empty() && rep.pairs.front().beatsSingle) {
-    const CandidateResult& p = rep.pairs.front();
+  // What is named must close something: bring at least one stage that disagrees to its
+  // noise floor on held-out data. A significant shrink of the total that leaves every such
+  // stage open (20% by a sensor mass and a lighter hull, with support_kr on its bound, for a
+  // friction the library does not hold) is no explanation.
+  auto closesAStage = [&](const CandidateResult& c) {
+    return std::any_of(rep.stages.begin(), rep.stages.end(), [&](const StageGap& g) {
+      return g.significant && std::find(c.openAfter.begin(), c.openAfter.end(), g.stage) == c.openAfter.end();
+    });
+  };
+  const auto named = std::find_if(rep.pairs.begin(), rep.pairs.end(), [&](const CandidateResult& p) { return p.beatsSingle && closesAStage(p); });
+  if (named != rep.pairs.end()) {
+    const CandidateResult& p = *named;
     v.effect = p.name();
     v.heldoutShrinkPct = p.heldoutShrinkPct;
     v.supportKrAfter = p.supportKrAfter;
@@ -571,6 +581,13 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
     return rep;
   }
   const CandidateResult* top = rep.candidates.empty() || !rep.candidates.front().significant ? nullptr : &rep.candidates.front();
+  if (top && !closesAStage(*top)) {
+    v.effect = "unexplained";
+    v.sentence = "The " + v.revealingStage + " stage disagrees with the model. The best candidate, " + top->name() +
+                 ", shrinks the held-out gap by " + fmt(top->heldoutShrinkPct) + "% but leaves every stage that disagrees open (" +
+                 joined(top->openAfter) + "), so no effect is claimed.";
+    return rep;
+  }
   if (!top) {
     v.effect = "unexplained";
     v.sentence = "The " + v.revealingStage + " stage disagrees with the model, but no candidate effect shrinks the gap on held-out data significantly.";
