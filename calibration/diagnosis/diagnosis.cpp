@@ -537,11 +537,7 @@ DiagnosisReport diagnose(const Session& s, const DiagnosisOptions& o) {
   // noise floor on held-out data. A significant shrink of the total that leaves every such
   // stage open (20% by a sensor mass and a lighter hull, with support_kr on its bound, for a
   // friction the library does not hold) is no explanation.
-  auto closesAStage = [&](const CandidateResult& c) {
-    return std::any_of(rep.stages.begin(), rep.stages.end(), [&](const StageGap& g) {
-      return g.significant && std::find(c.openAfter.begin(), c.openAfter.end(), g.stage) == c.openAfter.end();
-    });
-  };
+  auto closesAStage = [&](const CandidateResult& c) { return detail::closesAStage(c, rep.stages); };
   const auto named = std::find_if(rep.pairs.begin(), rep.pairs.end(), [&](const CandidateResult& p) { return p.beatsSingle && closesAStage(p); });
   if (named != rep.pairs.end()) {
     const CandidateResult& p = *named;

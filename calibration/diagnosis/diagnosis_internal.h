@@ -246,6 +246,9 @@ StageGap stageFrom(Stage st, const StageResiduals& res, double zSig);
 StageGap staticStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap impactStage(const RigSpec& rig, const StageData& d, double zSig);
 StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig);
+// Whether hypothesis c brings at least one stage that disagrees in the baseline to its floor
+// on held-out data (it is not in c.openAfter): what the verdict names must.
+bool closesAStage(const CandidateResult& c, const std::vector<StageGap>& baseline);
 // The fixity stage's 1-sigma: the spring test's and the shaker fit's standard errors together.
 double fixityUncertainty(double krSe, const StageData& d);
 // The smallest |support_kr from the shaker records - the spring test's| the fixity stage

@@ -150,6 +150,12 @@ double smallestFlaggedFixityShift(double krSe, const StageData& d, double zSig) 
   return std::sqrt(std::max(hi, 1.0 + zSig * std::sqrt(2.0))) * fixityUncertainty(krSe, d);
 }
 
+bool closesAStage(const CandidateResult& c, const std::vector<StageGap>& baseline) {
+  return std::any_of(baseline.begin(), baseline.end(), [&](const StageGap& g) {
+    return g.significant && std::find(c.openAfter.begin(), c.openAfter.end(), g.stage) == c.openAfter.end();
+  });
+}
+
 StageGap fixityStage(double krDynamic, double krSe, const StageData& d, double zSig) {
   if (!d.springKr) return chiStage("fixity", {}, {}, zSig);
   const double u = fixityUncertainty(krSe, d);

@@ -59,5 +59,26 @@ TEST(DiagnosisNumerics, TheSmallestFlaggedFixityShiftIsTheFixityStagesThreshold)
   EXPECT_EQ(detail::smallestFlaggedFixityShift(krSe, d, zSig), 0.0);
 }
 
+// The verdict's rule: a hypothesis counts as closing a stage only for a stage that disagreed
+// in the baseline and is no longer open; lowering the total while every such stage stays
+// open, or "closing" a stage that was at its floor already, does not count.
+TEST(DiagnosisNumerics, AHypothesisClosesAStageOnlyWhenADisagreeingStageIsNoLongerOpen) {
+  std::vector<StageGap> stages(3);
+  stages[0].stage = "static", stages[0].significant = false;
+  stages[1].stage = "impact", stages[1].significant = true;
+  stages[2].stage = "dynamic", stages[2].significant = true;
+  CandidateResult c;
+  c.openAfter = {"impact", "dynamic"};
+  EXPECT_FALSE(detail::closesAStage(c, stages));
+  c.openAfter = {"dynamic"};
+  EXPECT_TRUE(detail::closesAStage(c, stages));
+  c.openAfter = {"static", "impact", "dynamic"};  // opened the static stage, closed nothing
+  EXPECT_FALSE(detail::closesAStage(c, stages));
+  c.openAfter = {};
+  EXPECT_TRUE(detail::closesAStage(c, stages));
+  stages[1].significant = stages[2].significant = false;  // no gap: nothing to close
+  EXPECT_FALSE(detail::closesAStage(c, stages));
+}
+
 }  // namespace
 }  // namespace spud::diag
