@@ -107,7 +107,7 @@ IdentificationPage::IdentificationPage(SessionDocument* doc, QWidget* parent)
   generations_ = spin(1, 1000, 100, tr("Generations per run (the study: 100; 30 individuals each)"));
   seed_ = spin(0, 1 << 30, 1, tr("Seed of the genetic search: the same seed gives the same numbers"));
   const int cores = std::max(1, QThread::idealThreadCount());
-  jobs_ = spin(1, cores, cores, tr("Threads evaluating the population (at most the cores)"));
+  jobs_ = spin(1, cores, cores, tr("Records identified at once, sharing the cores (at most the cores); each record's result is the same whatever the count"));
   run_ = new QPushButton(tr("Identify"));
   run_->setObjectName("runIdentification");
   run_->setToolTip(tr("Start the identification (Ctrl+Return)"));

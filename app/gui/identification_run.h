@@ -1,7 +1,8 @@
 #pragma once
 // The Identification page's work, off the GUI thread: the session's records identified in
 // the chosen domains by the same setup as `spudlab-cli identify`
-// (acquisition/substructure/session_identification.h). The worker posts what it learns
+// (acquisition/substructure/session_identification.h), `jobs` records at a time as
+// `identify --jobs` runs them, the cores split between them. The worker posts what it learns
 // into an IdentificationProgress, a mutex-guarded mailbox; the page empties it on a 10 Hz
 // timer. The worker never waits for the GUI and the GUI never waits for the worker: a
 // generation costs the search one short locked append, and the response overlay is
@@ -30,7 +31,7 @@ struct IdentificationSettings {
   ident::Optimizer optimizer = ident::Optimizer::Ssrm;
   int runs = 15, generations = 100;  // SSRM's budget; the library optimisers get runs x generations generations
   unsigned long long seed = 1;
-  int jobs = 1;
+  int jobs = 1;  // records identified at once, and the cores they share
 };
 
 // One finished record.
@@ -73,7 +74,9 @@ class IdentificationProgress {
 };
 
 // Runs the whole identification; returns within one GA generation (leaving the finished
-// records posted) once `cancelled` returns true. Throws the setup's InputError before any
+// records posted) once `cancelled` returns true. Results are posted in the order of the
+// records (the time domain's first) and the live plots follow the first unfinished one,
+// whatever order the records finish in. Throws the setup's InputError before any
 // computation.
 void runIdentification(const Session& session, const IdentificationSettings& settings, IdentificationProgress& progress,
                        const std::function<bool()>& cancelled);

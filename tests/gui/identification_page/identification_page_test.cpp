@@ -2,7 +2,8 @@
 // session: a short run fills the live plots and the results table with exactly the numbers
 // of an independent call of the core on the same record and settings; a run at the study's
 // budget cancels within a second with the GUI thread never blocked; the live plots cost
-// the search less than 5% (posting on the worker, drawing on the GUI thread); a session without an identification block cannot start.
+// the search less than 5% (posting on the worker, drawing on the GUI thread); records identified
+// two at a time give the serial run's table; a session without an identification block cannot start.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QComboBox>
@@ -100,6 +101,42 @@ class IdentificationPageTest : public QObject {
     QCOMPARE(shown.result.evaluations, direct.evaluations);
     QCOMPARE(page.resultsTable()->item(0, 2)->text(), QString::number(direct.parameters.supportKr, 'f', 1));
     QCOMPARE(shown.reference, 550.0);  // the demo rig's static support_kr
+  }
+
+  // Three records two at a time give the serial run's table, row for row, and every
+  // generation reaches the page (the plots follow one record's whole history at a time).
+  void recordsIdentifiedTwoAtATimeGiveTheSerialResultsInOrder() {
+    SessionDocument doc;
+    doc.open(demo());
+    auto identified = [&](int jobs) {
+      IdentificationPage page(&doc);
+      IdentificationSettings s = shortRun({"F1", "F2", "F3"}, 2, 6);
+      s.time = true;  // both domains: six identifications
+      s.jobs = jobs;
+      page.setSettings(s);
+      QSignalSpy ended(&page, &IdentificationPage::runEnded);
+      QElapsedTimer clock;
+      clock.start();
+      if (!page.start() || !ended.wait(120000) || !ended.takeFirst().at(0).toBool()) return std::vector<std::pair<QString, double>>{};
+      qInfo("%d record(s) at a time: %.2f s", jobs, clock.elapsed() / 1000.0);
+      const long expected = 6L * 2 * 6;
+      if (page.generationsReceived() != expected) qWarning("%ld generations received, %ld expected", page.generationsReceived(), expected);
+      std::vector<std::pair<QString, double>> rows;
+      for (int r = 0; r < page.resultsTable()->rowCount(); ++r)
+        rows.emplace_back(page.resultsTable()->item(r, 0)->text() + " " + page.resultsTable()->item(r, 1)->text(),
+                          page.results().at(static_cast<size_t>(r)).result.parameters.supportKr);
+      if (page.generationsReceived() != expected) rows.clear();
+      return rows;
+    };
+    const auto serial = identified(1), parallel = identified(2);
+    QCOMPARE(serial.size(), size_t(6));
+    QCOMPARE(serial.front().first, QString("F1 time"));
+    QCOMPARE(serial.back().first, QString("F3 frequency"));
+    QCOMPARE(parallel.size(), serial.size());
+    for (size_t r = 0; r < serial.size(); ++r) {
+      QCOMPARE(parallel[r].first, serial[r].first);
+      QCOMPARE(parallel[r].second, serial[r].second);  // bit for bit: a record's search is the same on any thread
+    }
   }
 
   void theOptimizerChoiceReachesTheCore() {
