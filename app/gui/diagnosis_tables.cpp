@@ -23,6 +23,11 @@ QTableWidgetItem* numberItem(double v, int digits = 4) {
   return item;
 }
 
+// A standard error worth a number: finite and positive. An infinite one means the data the
+// effect was fitted to do not determine it; zero, that none was computed.
+bool shownError(double se) { return std::isfinite(se) && se > 0.0; }
+QString unshownError(double se) { return std::isinf(se) ? QObject::tr("undetermined") : QStringLiteral("–"); }
+
 QString joined(const std::vector<std::string>& items, const QString& separator) {
   QStringList list;
   for (const std::string& s : items) list << QString::fromStdString(s);
@@ -121,7 +126,7 @@ void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     for (const diag::EffectFit& e : parts) {
       names << QString::fromStdString(e.parameter);
       values << QString::number(e.value, 'g', 5);
-      errors << (e.stdError > 0 ? QString::number(e.stdError, 'g', 3) : QStringLiteral("–"));
+      errors << (shownError(e.stdError) ? QString::number(e.stdError, 'g', 3) : unshownError(e.stdError));
       units << QString::fromStdString(e.unit);
     }
     const QString sep = QStringLiteral("; ");
@@ -133,7 +138,7 @@ void fillCandidateTable(QTableWidget* t, const diag::DiagnosisReport& r) {
     }
     t->setItem(i, 3, value);
     t->setItem(i, 4, parts.size() > 1 ? textItem(errors.join(sep))
-                     : fitted && c.stdError > 0 ? numberItem(c.stdError, 3) : textItem(QStringLiteral("–")));
+                     : fitted && shownError(c.stdError) ? numberItem(c.stdError, 3) : textItem(fitted ? unshownError(c.stdError) : QStringLiteral("–")));
     t->setItem(i, 5, textItem(units.join(sep)));
     t->setItem(i, 6, numberItem(c.heldoutShrinkPct, 4));
     auto* sig = textItem(c.significant ? QObject::tr("yes") : c.validated ? QObject::tr("no") : QObject::tr("not checked"));

@@ -285,6 +285,12 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
 double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
                            const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
                            const std::vector<Applied>& fixed);
+// The standard errors of the rig effects fitted (at `values`) to the stages in `on`, in
+// their physical units: sqrt(diag((J^T J)^-1)) of the normalised residuals' slopes, widened
+// by sqrt(reduced chi-square) when it exceeds one. Infinity for an effect those
+// measurements do not determine.
+std::vector<double> rigEffectStdErrors(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                                       const std::vector<Stage>& on, const StageData& d, const std::vector<Applied>& fixed);
 std::string fmt(double v);
 
 // ---------------------------------------------------------------------------------------

@@ -253,7 +253,8 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
 
   if (!rigFx.empty()) {
     const std::vector<double> v = rigStagesFirst ? rigValues : fitRigEffects(s, rigFx, rigFitStages, sd, std::nullopt, dynApplied);
-    for (size_t i = 0; i < rigFx.size(); ++i) store(rigFx[i], v[i], 0.0), markIfAtBound(*rigFx[i], v[i]);
+    const std::vector<double> se = rigEffectStdErrors(s, rigFx, v, rigFitStages, sd, dynApplied);
+    for (size_t i = 0; i < rigFx.size(); ++i) store(rigFx[i], v[i], se[i]), markIfAtBound(*rigFx[i], v[i]);
     for (Stage st : rigFitStages) cr.fittedOn.push_back(toString(st));
     // Leave one measurement out: each measurement the effects change is predicted by a fit
     // to the others (a static sway from the impact frequencies, one mode from the other

@@ -245,11 +245,20 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
   return v;
 }
 
-double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
-                           const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
-                           const std::vector<Applied>& fixed) {
-  // Residuals of every measurement of `on` (the held-out one last) at the effects' unit
-  // coordinates x.
+namespace {
+
+// The normalised residuals of every measurement of `on` and their slopes in the effects'
+// unit coordinates at `values` (central differences where the range allows, one-sided at a
+// bound), the row of `last`, when given, moved to the end. Throws when the model refuses a
+// step.
+struct ResidualSlopes {
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+};
+
+ResidualSlopes residualSlopes(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                              const std::vector<Stage>& on, const StageData& d, const std::optional<Measurement>& last,
+                              const std::vector<Applied>& fixed) {
   auto residualsAt = [&](const std::vector<double>& x) {
     std::vector<Applied> fx = fixed;
     for (size_t i = 0; i < cs.size(); ++i) fx.push_back({cs[i], effectFromX(x[i], *cs[i])});
@@ -259,25 +268,34 @@ double predictionInflation(const Session& s, const std::vector<const Candidate*>
     for (Stage st : on) {
       const StageResiduals res = residualsOf(st, rig, d);
       for (size_t i = 0; i < res.r.size(); ++i)
-        (st == heldOut.stage && i == heldOut.index ? held : out.emplace_back()) = res.r[i];
+        (last && st == last->stage && i == last->index ? held : out.emplace_back()) = res.r[i];
     }
-    out.push_back(held);
+    if (last) out.push_back(held);
     return Eigen::Map<const Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size())).eval();
   };
   const size_t n = cs.size();
   std::vector<double> x0(n);
   for (size_t i = 0; i < n; ++i) x0[i] = effectToX(values[i], *cs[i]);
+  ResidualSlopes out;
+  out.r = residualsAt(x0);
+  out.J.resize(out.r.size(), static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) {
+    constexpr double h = 1e-4;
+    std::vector<double> lo = x0, hi = x0;
+    lo[i] = std::max(0.0, x0[i] - h), hi[i] = std::min(1.0, x0[i] + h);
+    out.J.col(static_cast<Eigen::Index>(i)) = (residualsAt(hi) - residualsAt(lo)) / (hi[i] - lo[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                           const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
+                           const std::vector<Applied>& fixed) {
   Eigen::MatrixXd slopes;
   try {
-    for (size_t i = 0; i < n; ++i) {
-      // Central where the range allows, one-sided at a bound.
-      constexpr double h = 1e-4;
-      std::vector<double> lo = x0, hi = x0;
-      lo[i] = std::max(0.0, x0[i] - h), hi[i] = std::min(1.0, x0[i] + h);
-      const Eigen::VectorXd col = (residualsAt(hi) - residualsAt(lo)) / (hi[i] - lo[i]);
-      if (slopes.size() == 0) slopes.resize(col.size(), static_cast<Eigen::Index>(n));
-      slopes.col(static_cast<Eigen::Index>(i)) = col;
-    }
+    slopes = residualSlopes(s, cs, values, on, d, heldOut, fixed).J;
   } catch (const std::exception&) {
     return 1.0;  // a step the model refuses: leave the residual as it is
   }
@@ -297,6 +315,43 @@ double predictionInflation(const Session& s, const std::vector<const Candidate*>
     v += gk * gk / es.eigenvalues()[k];
   }
   return std::sqrt(1.0 + v);
+}
+
+std::vector<double> rigEffectStdErrors(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
+                                       const std::vector<Stage>& on, const StageData& d, const std::vector<Applied>& fixed) {
+  const size_t n = cs.size();
+  const double undetermined = std::numeric_limits<double>::infinity();
+  ResidualSlopes rs;
+  try {
+    rs = residualSlopes(s, cs, values, on, d, std::nullopt, fixed);
+  } catch (const std::exception&) {
+    return std::vector<double>(n, undetermined);
+  }
+  const Eigen::Index m = rs.r.size(), p = static_cast<Eigen::Index>(n);
+  // The residuals are already divided by their measurements' errors: Cov = (J^T J)^-1,
+  // widened by the reduced chi-square where the fit is worse than those errors (a misfit
+  // the model cannot close also spreads the parameter).
+  const double birge = m > p ? std::max(1.0, rs.r.squaredNorm() / static_cast<double>(m - p)) : 1.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(rs.J.transpose() * rs.J);
+  const double top = es.eigenvalues().maxCoeff();
+  Eigen::VectorXd var = Eigen::VectorXd::Zero(p);
+  for (Eigen::Index k = 0; k < p; ++k) {
+    const double lambda = es.eigenvalues()[k];
+    const bool seen = lambda > 1e-12 * std::max(top, 1e-300) && m >= p;
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const double vik = es.eigenvectors()(i, k);
+      if (vik == 0.0) continue;
+      var[i] = seen && std::isfinite(var[i]) ? var[i] + vik * vik / lambda : undetermined;
+    }
+  }
+  std::vector<double> se(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Candidate& c = *cs[i];
+    // dv/dx of the unit coordinate: the log scale's v ln(max/min), the linear one's span.
+    const double dvdx = c.logScale ? values[i] * std::log(c.max / c.min) : c.max - c.min;
+    se[i] = std::sqrt(var[static_cast<Eigen::Index>(i)] * birge) * std::abs(dvdx);
+  }
+  return se;
 }
 
 std::vector<Measurement> informativeMeasurements(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d) {

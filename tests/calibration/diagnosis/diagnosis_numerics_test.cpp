@@ -80,5 +80,41 @@ TEST(DiagnosisNumerics, AHypothesisClosesAStageOnlyWhenADisagreeingStageIsNoLong
   EXPECT_FALSE(detail::closesAStage(c, stages));
 }
 
+// A rig effect's standard error is the width of its own chi-square well: moving the fitted
+// value by one standard error raises the static and impact stages' chi-square by the
+// reduced chi-square (the errors' widening), checked by evaluating the stages there, not
+// from the slopes the error came from. An effect those measurements do not see has none.
+TEST(DiagnosisNumerics, ARigEffectsStandardErrorIsTheWidthOfItsChiSquareWell) {
+  const Session s = readSession(test::resourcePath("sessions/demo"));
+  std::vector<std::string> notes;
+  const detail::StageData d = detail::stageData(s, notes);
+  const Library lib = candidateLibrary(s, "leg_hull_joint,sensor_mass");
+  ASSERT_EQ(lib.candidates.size(), 2u);
+  const Candidate& joint = lib.candidates[0];
+  const std::vector<Stage> on{Stage::Static, Stage::Impact};
+  auto chi2 = [&](double v, long* count = nullptr) {
+    const RigSpec rig = detail::rigWith(s, {{&joint, v}});
+    double sum = 0.0;
+    long n = 0;
+    for (Stage st : on)
+      for (double r : detail::residualsOf(st, rig, d).r) sum += r * r, ++n;
+    if (count) *count = n;
+    return sum;
+  };
+  const double v = detail::fitRigEffect(s, joint, on, d);
+  const double se = detail::rigEffectStdErrors(s, {&joint}, {v}, on, d, {}).at(0);
+  ASSERT_TRUE(std::isfinite(se) && se > 0.0) << se;
+  long n = 0;
+  const double best = chi2(v, &n);
+  const double birge = std::max(1.0, best / static_cast<double>(n - 1));
+  for (const double sign : {-1.0, 1.0}) {
+    const double rise = chi2(v + sign * se) - best;
+    EXPECT_NEAR(rise / birge, 1.0, 0.2) << "joint " << v << " +- " << se << " N m/rad, chi2 " << best << " over " << n;
+  }
+  // The static tests alone do not see a sensor's mass.
+  const Candidate& mass = lib.candidates[1];
+  EXPECT_TRUE(std::isinf(detail::rigEffectStdErrors(s, {&mass}, {0.01}, {Stage::Static}, d, {}).at(0)));
+}
+
 }  // namespace
 }  // namespace spud::diag
