@@ -272,10 +272,13 @@ std::string measurementName(const Measurement& m, const RigSpec& rig, const Stag
 // with the effects `fixed` applied at their values.
 double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
                     std::optional<Measurement> leaveOut = std::nullopt, const std::vector<Applied>& fixed = {});
-// Rig effects fitted together the same way: one is fitRigEffect; two alternate 1-D fits,
-// each with the other held at its latest value, until neither moves (at most 6 rounds).
+// Rig effects fitted together: one is fitRigEffect; two alternate 1-D fits (two rounds),
+// then Levenberg-Marquardt from there and from the unit box's inner corners, the lowest
+// chi-square winning. With `near` (the values of a fit to all measurements, when this one
+// leaves one out), two effects are polished from there only.
 std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
-                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed);
+                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed,
+                                  const std::vector<double>* near = nullptr);
 // How much wider than the measurement's own error the prediction of `heldOut` is, when the
 // effects were fitted (at `values`) to the other measurements of the stages in `on`:
 // sqrt(1 + g^T (J^T J)^-1 g), with J and g the normalised residuals' slopes in the effects'

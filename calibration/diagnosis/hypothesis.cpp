@@ -270,7 +270,7 @@ CandidateResult evaluate(const Baseline& b, const std::vector<const Candidate*>&
       for (Stage st : rigFitStages) held[st] = residualsOf(st, withDynamic, sd);
       for (const Measurement& m : informative) {
         std::vector<Applied> fx = dynApplied;
-        const std::vector<double> loo = fitRigEffects(s, rigFx, rigFitStages, sd, m, dynApplied);
+        const std::vector<double> loo = fitRigEffects(s, rigFx, rigFitStages, sd, m, dynApplied, &v);
         for (const Applied& a : appliedOf(rigFx, loo)) fx.push_back(a);
         const StageResiduals pred = residualsOf(m.stage, rigWith(s, fx), sd);
         // Studentised: the prediction carries the others' uncertainty about the effects

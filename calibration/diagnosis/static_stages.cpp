@@ -173,6 +173,116 @@ RigSpec rigWith(const Session& s, const std::vector<Applied>& fx) {
   return r;
 }
 
+namespace {
+
+// The normalised residuals of every measurement of `on` with the effects `cs` at unit
+// coordinates x (the measurement `last`, when given, moved to the end), and their slopes
+// in x (central differences where the range allows, one-sided at a bound). Both throw when
+// the model refuses a value.
+class RigResiduals {
+ public:
+  RigResiduals(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on, const StageData& d,
+               const std::optional<Measurement>& last, const std::vector<Applied>& fixed)
+      : s_(s), cs_(cs), on_(on), d_(d), last_(last), fixed_(fixed) {}
+
+  Eigen::VectorXd at(const std::vector<double>& x) const {
+    std::vector<Applied> fx = fixed_;
+    for (size_t i = 0; i < cs_.size(); ++i) fx.push_back({cs_[i], effectFromX(x[i], *cs_[i])});
+    const RigSpec rig = rigWith(s_, fx);
+    std::vector<double> out;
+    double held = 0.0;
+    for (Stage st : on_) {
+      const StageResiduals res = residualsOf(st, rig, d_);
+      for (size_t i = 0; i < res.r.size(); ++i)
+        (last_ && st == last_->stage && i == last_->index ? held : out.emplace_back()) = res.r[i];
+    }
+    if (last_) out.push_back(held);
+    return Eigen::Map<const Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size())).eval();
+  }
+
+  Eigen::MatrixXd slopes(const std::vector<double>& x) const {
+    Eigen::MatrixXd J;
+    for (size_t i = 0; i < cs_.size(); ++i) {
+      constexpr double h = 1e-4;
+      std::vector<double> lo = x, hi = x;
+      lo[i] = std::max(0.0, x[i] - h), hi[i] = std::min(1.0, x[i] + h);
+      const Eigen::VectorXd col = (at(hi) - at(lo)) / (hi[i] - lo[i]);
+      if (J.size() == 0) J.resize(col.size(), static_cast<Eigen::Index>(cs_.size()));
+      J.col(static_cast<Eigen::Index>(i)) = col;
+    }
+    return J;
+  }
+
+ private:
+  const Session& s_;
+  const std::vector<const Candidate*>& cs_;
+  const std::vector<Stage>& on_;
+  const StageData& d_;
+  std::optional<Measurement> last_;
+  const std::vector<Applied>& fixed_;
+};
+
+std::vector<double> unitCoordinates(const std::vector<const Candidate*>& cs, const std::vector<double>& values) {
+  std::vector<double> x(cs.size());
+  for (size_t i = 0; i < cs.size(); ++i) x[i] = effectToX(values[i], *cs[i]);
+  return x;
+}
+
+// Levenberg-Marquardt on the effects' unit coordinates, kept within [0, 1], from `x`: the
+// chi-square of every measurement of `on` but `leaveOut`. Returns the best point reached
+// and its chi-square (infinity where the model refuses the start).
+std::pair<std::vector<double>, double> polishRigEffects(const Session& s, const std::vector<const Candidate*>& cs,
+                                                        std::vector<double> x, const std::vector<Stage>& on, const StageData& d,
+                                                        const std::optional<Measurement>& leaveOut, const std::vector<Applied>& fixed) {
+  const RigResiduals rr(s, cs, on, d, leaveOut, fixed);
+  // The left-out measurement sits in the last row: dropped.
+  auto fitted = [&](const Eigen::VectorXd& r) { return leaveOut ? r.head(r.size() - 1).eval() : r; };
+  double chi2 = std::numeric_limits<double>::infinity();
+  try {
+    chi2 = fitted(rr.at(x)).squaredNorm();
+  } catch (const std::exception&) {
+    return {x, chi2};
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(cs.size());
+  double lambda = 1e-3;
+  for (int it = 0; it < 100 && lambda < 1e12; ++it) {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    try {
+      r = fitted(rr.at(x));
+      const Eigen::MatrixXd all = rr.slopes(x);
+      J = leaveOut ? all.topRows(all.rows() - 1).eval() : all;
+    } catch (const std::exception&) {
+      break;
+    }
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool accepted = false;
+    while (!accepted && lambda < 1e12) {
+      Eigen::MatrixXd A = JtJ;
+      for (Eigen::Index i = 0; i < n; ++i) A(i, i) += lambda * std::max(JtJ(i, i), 1e-12);
+      const Eigen::VectorXd step = -A.ldlt().solve(g);
+      std::vector<double> trial = x;
+      for (Eigen::Index i = 0; i < n; ++i) trial[static_cast<size_t>(i)] = std::clamp(x[static_cast<size_t>(i)] + step[i], 0.0, 1.0);
+      double c = std::numeric_limits<double>::infinity();
+      try {
+        c = fitted(rr.at(trial)).squaredNorm();
+      } catch (const std::exception&) {
+      }
+      if (c < chi2) {
+        const double gain = chi2 - c;
+        x = trial, chi2 = c, lambda = std::max(lambda / 4.0, 1e-9), accepted = true;
+        if (gain <= 1e-6 * std::max(chi2, 1.0)) return {x, chi2};  // far below a unit of chi-square
+      } else {
+        lambda *= 4.0;
+      }
+    }
+  }
+  return {x, chi2};
+}
+
+}  // namespace
+
 double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stage>& on, const StageData& d,
                     std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed) {
   auto cost = [&](double x) {
@@ -225,12 +335,19 @@ double fitRigEffect(const Session& s, const Candidate& c, const std::vector<Stag
 }
 
 std::vector<double> fitRigEffects(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<Stage>& on,
-                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed) {
+                                  const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed,
+                                  const std::vector<double>* near) {
+  if (near && cs.size() >= 2) {  // a small change of a solved fit: the solution's own well
+    const std::vector<double> x = polishRigEffects(s, cs, unitCoordinates(cs, *near), on, d, leaveOut, fixed).first;
+    std::vector<double> v(cs.size());
+    for (size_t i = 0; i < cs.size(); ++i) v[i] = effectFromX(x[i], *cs[i]);
+    return v;
+  }
   std::vector<double> v;
-  // Round one adds the effects one by one, each fitted with those before it; later rounds
-  // refit each with all the others held (coordinate descent: the two usually act on
-  // different measurements, so it settles in a few rounds).
-  for (int round = 0; round < 6; ++round) {
+  // Round one adds the effects one by one, each fitted with those before it (a global 1-D
+  // scan each); round two refits each with the others held. Levenberg-Marquardt then
+  // finishes what this coordinate descent starts.
+  for (int round = 0; round < 2; ++round) {
     bool moved = false;
     for (size_t i = 0; i < cs.size(); ++i) {
       std::vector<Applied> others = fixed;
@@ -242,60 +359,36 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
     }
     if (cs.size() < 2 || !moved) break;
   }
+  if (cs.size() < 2) return v;
+  // Two effects that move the same measurements (a hull joint and a sensor's mass both
+  // lower the leg modes) leave a narrow valley that coordinate descent crawls along: on the
+  // virtual lab's soft hull joint with heavy sensors it stopped at a joint of 220 N m/rad and
+  // no sensor mass, chi-square 6.7e5 against 10.6 at the truth. Levenberg-Marquardt from
+  // where it stopped, and from the corners of the middle of the unit box, follows the
+  // valley; the lowest chi-square wins.
+  std::vector<std::vector<double>> starts{unitCoordinates(cs, v)};
+  for (unsigned corner = 0; corner < (1u << cs.size()); ++corner) {
+    std::vector<double> x0(cs.size());
+    for (size_t i = 0; i < cs.size(); ++i) x0[i] = (corner >> i) & 1u ? 0.75 : 0.25;
+    starts.push_back(x0);
+  }
+  std::vector<double> bestX;
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::vector<double>& x0 : starts) {
+    const auto [x, chi2] = polishRigEffects(s, cs, x0, on, d, leaveOut, fixed);
+    if (chi2 < best) best = chi2, bestX = x;
+  }
+  if (bestX.empty()) return v;
+  for (size_t i = 0; i < cs.size(); ++i) v[i] = effectFromX(bestX[i], *cs[i]);
   return v;
 }
-
-namespace {
-
-// The normalised residuals of every measurement of `on` and their slopes in the effects'
-// unit coordinates at `values` (central differences where the range allows, one-sided at a
-// bound), the row of `last`, when given, moved to the end. Throws when the model refuses a
-// step.
-struct ResidualSlopes {
-  Eigen::VectorXd r;
-  Eigen::MatrixXd J;
-};
-
-ResidualSlopes residualSlopes(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
-                              const std::vector<Stage>& on, const StageData& d, const std::optional<Measurement>& last,
-                              const std::vector<Applied>& fixed) {
-  auto residualsAt = [&](const std::vector<double>& x) {
-    std::vector<Applied> fx = fixed;
-    for (size_t i = 0; i < cs.size(); ++i) fx.push_back({cs[i], effectFromX(x[i], *cs[i])});
-    const RigSpec rig = rigWith(s, fx);
-    std::vector<double> out;
-    double held = 0.0;
-    for (Stage st : on) {
-      const StageResiduals res = residualsOf(st, rig, d);
-      for (size_t i = 0; i < res.r.size(); ++i)
-        (last && st == last->stage && i == last->index ? held : out.emplace_back()) = res.r[i];
-    }
-    if (last) out.push_back(held);
-    return Eigen::Map<const Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size())).eval();
-  };
-  const size_t n = cs.size();
-  std::vector<double> x0(n);
-  for (size_t i = 0; i < n; ++i) x0[i] = effectToX(values[i], *cs[i]);
-  ResidualSlopes out;
-  out.r = residualsAt(x0);
-  out.J.resize(out.r.size(), static_cast<Eigen::Index>(n));
-  for (size_t i = 0; i < n; ++i) {
-    constexpr double h = 1e-4;
-    std::vector<double> lo = x0, hi = x0;
-    lo[i] = std::max(0.0, x0[i] - h), hi[i] = std::min(1.0, x0[i] + h);
-    out.J.col(static_cast<Eigen::Index>(i)) = (residualsAt(hi) - residualsAt(lo)) / (hi[i] - lo[i]);
-  }
-  return out;
-}
-
-}  // namespace
 
 double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
                            const std::vector<Stage>& on, const StageData& d, const Measurement& heldOut,
                            const std::vector<Applied>& fixed) {
   Eigen::MatrixXd slopes;
   try {
-    slopes = residualSlopes(s, cs, values, on, d, heldOut, fixed).J;
+    slopes = RigResiduals(s, cs, on, d, heldOut, fixed).slopes(unitCoordinates(cs, values));
   } catch (const std::exception&) {
     return 1.0;  // a step the model refuses: leave the residual as it is
   }
@@ -321,18 +414,21 @@ std::vector<double> rigEffectStdErrors(const Session& s, const std::vector<const
                                        const std::vector<Stage>& on, const StageData& d, const std::vector<Applied>& fixed) {
   const size_t n = cs.size();
   const double undetermined = std::numeric_limits<double>::infinity();
-  ResidualSlopes rs;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
   try {
-    rs = residualSlopes(s, cs, values, on, d, std::nullopt, fixed);
+    const RigResiduals rr(s, cs, on, d, std::nullopt, fixed);
+    r = rr.at(unitCoordinates(cs, values));
+    J = rr.slopes(unitCoordinates(cs, values));
   } catch (const std::exception&) {
     return std::vector<double>(n, undetermined);
   }
-  const Eigen::Index m = rs.r.size(), p = static_cast<Eigen::Index>(n);
+  const Eigen::Index m = r.size(), p = static_cast<Eigen::Index>(n);
   // The residuals are already divided by their measurements' errors: Cov = (J^T J)^-1,
   // widened by the reduced chi-square where the fit is worse than those errors (a misfit
   // the model cannot close also spreads the parameter).
-  const double birge = m > p ? std::max(1.0, rs.r.squaredNorm() / static_cast<double>(m - p)) : 1.0;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(rs.J.transpose() * rs.J);
+  const double birge = m > p ? std::max(1.0, r.squaredNorm() / static_cast<double>(m - p)) : 1.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(J.transpose() * J);
   const double top = es.eigenvalues().maxCoeff();
   Eigen::VectorXd var = Eigen::VectorXd::Zero(p);
   for (Eigen::Index k = 0; k < p; ++k) {

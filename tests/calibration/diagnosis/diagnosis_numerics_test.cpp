@@ -4,16 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 
 #include "calibration/diagnosis/diagnosis.h"
 #include "calibration/diagnosis/diagnosis_internal.h"
 #include "core/session/session.h"
+#include "support/cli_run.h"
 #include "support/expect_close.h"
 
 namespace spud::diag {
 namespace {
+
+namespace fs = std::filesystem;
 
 int mentions(const std::vector<std::string>& lines, const std::string& text) {
   int n = 0;
@@ -114,6 +119,44 @@ TEST(DiagnosisNumerics, ARigEffectsStandardErrorIsTheWidthOfItsChiSquareWell) {
   // The static tests alone do not see a sensor's mass.
   const Candidate& mass = lib.candidates[1];
   EXPECT_TRUE(std::isinf(detail::rigEffectStdErrors(s, {&mass}, {0.01}, {Stage::Static}, d, {}).at(0)));
+}
+
+// A soft hull joint (3000 N m/rad) with 24 g sensor blocks: both lower the leg modes, so the
+// static and impact measurements leave a narrow valley between the two. The pair's rig fit
+// reaches the virtual lab's truth (coordinate descent alone stopped at a joint of 220 N m/rad
+// and no sensor mass, chi-square 6.7e5 against the truth's 10.6).
+TEST(DiagnosisNumerics, TwoRigEffectsThatMoveTheSameModesAreFittedTogether) {
+  const fs::path dir = test::processTempDir("diagnosis-rigpair-valley");
+  std::ofstream(dir / "case.json") << R"({"name": "valley", "seed": 2, "noise_percent": 5.0, "scope": {"points": 4000},
+    "shaker": {"records": 1, "seed": 2}, "impact": {"records": 1},
+    "effects": {"leg_hull_joint": {"kr": 3000.0}, "sensor_mass": {"masses": [{"at": {"leg": 0, "height": 0.46}, "mass": 0.024},
+      {"at": {"leg": 0, "height": 0.286}, "mass": 0.024}, {"at": {"leg": 0, "height": 0.143}, "mass": 0.024}]}}})";
+  const test::CliRun g = test::runCli("vlab " + (dir / "case.json").string() + " --out " + (dir / "s").string() + " --truth " +
+                                      (dir / "truth.json").string() + " --force");
+  ASSERT_EQ(g.rc, 0) << g.out;
+  const Session s = readSession(dir / "s");
+  std::vector<std::string> notes;
+  const detail::StageData d = detail::stageData(s, notes);
+  const Library lib = candidateLibrary(s, "leg_hull_joint,sensor_mass");
+  ASSERT_EQ(lib.candidates.size(), 2u);
+  const Candidate &joint = lib.candidates[0], &mass = lib.candidates[1];
+  const std::vector<Stage> on{Stage::Static, Stage::Impact};
+  auto chi2 = [&](double kj, double m) {
+    const RigSpec rig = detail::rigWith(s, {{&joint, kj}, {&mass, m}});
+    double sum = 0.0;
+    for (Stage st : on)
+      for (double r : detail::residualsOf(st, rig, d).r) sum += r * r;
+    return sum;
+  };
+  const std::vector<double> v = detail::fitRigEffects(s, {&joint, &mass}, on, d, std::nullopt, {});
+  EXPECT_NEAR(v[0], 3000.0, 0.05 * 3000.0);
+  EXPECT_NEAR(v[1], 0.024, 0.05 * 0.024);
+  EXPECT_LE(chi2(v[0], v[1]), chi2(3000.0, 0.024));  // at least as good as the truth: the valley's floor
+  // Leaving one measurement out starts from the full fit and stays in its well.
+  const std::vector<double> loo = detail::fitRigEffects(s, {&joint, &mass}, on, d, detail::Measurement{Stage::Static, 0}, {}, &v);
+  EXPECT_NEAR(loo[0], v[0], 0.05 * v[0]);
+  EXPECT_NEAR(loo[1], v[1], 0.05 * v[1]);
+  fs::remove_all(dir);
 }
 
 }  // namespace
