@@ -7,11 +7,11 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "acquisition/substructure/session_identification.h"
 #include "core/identification/objectives.h"
 #include "core/util/error.h"
+#include "core/util/parallel_indices.h"
 
 namespace spud::gui {
 
@@ -143,29 +143,27 @@ class ParallelIdentification {
   }
 
   void run() {
-    auto work = [this] {
-      for (std::size_t k; !stop_ && (k = next_.fetch_add(1)) < tasks_.size();) {
-        try {
-          identify(k);
-        } catch (...) {
-          const std::lock_guard lock(mutex_);
-          if (!failure_) failure_ = std::current_exception();
-          stop_ = true;
-        }
-      }
-    };
-    if (workers_ == 1) {
-      work();
-    } else {
-      std::vector<std::thread> threads;
-      for (int w = 0; w < workers_; ++w) threads.emplace_back(work);
-      for (std::thread& t : threads) t.join();
+    std::exception_ptr failure;
+    try {
+      forEachIndexInParallel(
+          tasks_.size(), workers_,
+          [this](std::size_t k) {
+            try {
+              identify(k);
+            } catch (...) {
+              stop_ = true;  // the others stop within a generation
+              throw;
+            }
+          },
+          [this] { return stop_.load(); });
+    } catch (...) {
+      failure = std::current_exception();
     }
     // Cancelled or failed: what finished is kept, in order.
     const std::lock_guard lock(mutex_);
     for (; posted_ < tasks_.size(); ++posted_)
       if (tasks_[posted_].finished) postFinished(tasks_[posted_]);
-    if (failure_) std::rethrow_exception(failure_);
+    if (failure) std::rethrow_exception(failure);
   }
 
  private:
@@ -280,9 +278,7 @@ class ParallelIdentification {
   std::mutex mutex_;                 // everything below, the tasks' progress fields and the mailbox's order
   std::size_t posted_ = 0;           // tasks whose results are posted
   std::map<std::size_t, acq::LoadedRecord> loaded_;  // each record imported once for both domains
-  std::atomic<std::size_t> next_{0};
   std::atomic<bool> stop_{false};
-  std::exception_ptr failure_;
 };
 
 }  // namespace

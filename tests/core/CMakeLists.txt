@@ -8,3 +8,4 @@ spudlab_test(core_time_frequency_test SOURCES time_frequency_test.cpp LIBS ${_li
 spudlab_test(core_newmark_test SOURCES newmark_test.cpp LIBS ${_libs} LABELS core)
 spudlab_test(core_rig_input_test SOURCES rig_input_test.cpp LIBS ${_libs} LABELS core)
 spudlab_test(core_point_between_nodes_test SOURCES point_between_nodes_test.cpp LIBS ${_libs} LABELS core)
+spudlab_test(core_parallel_indices_test SOURCES parallel_indices_test.cpp LIBS ${_libs} LABELS core)

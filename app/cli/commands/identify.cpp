@@ -1,9 +1,7 @@
 // spudlab-cli identify: substructural identification of the instrumented leg's support
 // fixity (and Rayleigh damping) from the session's shaker records, record by record, in
 // the time or the frequency domain (issue 6).
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -24,6 +22,7 @@
 #include "core/util/atomic_file.h"
 #include "core/util/content_hash.h"
 #include "core/util/error.h"
+#include "core/util/parallel_indices.h"
 
 namespace spud::cli {
 namespace {
@@ -282,28 +281,8 @@ int runIdentify(const CliArgs& args, std::ostream& out, std::ostream& err) {
     finished();
   };
   // Workers take the next pending slot in order; the first failure stops the others from
-  // starting one (what finished is already in the checkpoint) and is rethrown here.
-  std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (size_t k; (k = next.fetch_add(1)) < pending.size();) {
-      try {
-        identifySlot(slots[pending[k]]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next = pending.size();
-      }
-    }
-  };
-  if (workers == 1) {
-    work();
-  } else {
-    std::vector<std::thread> threads;
-    for (int w = 0; w < workers; ++w) threads.emplace_back(work);
-    for (std::thread& t : threads) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  // starting one (what finished is already in the checkpoint) and is rethrown.
+  forEachIndexInParallel(pending.size(), workers, [&](size_t k) { identifySlot(slots[pending[k]]); });
   records = json::array();
   for (const Slot& sl : slots) {
     records.push_back(*sl.result);
