@@ -107,10 +107,6 @@ class OverlayMaker {
   std::vector<double> x_, measured_;
 };
 
-}  // namespace
-
-namespace {
-
 // One identification of the job: a record (or the pooled records) in one domain.
 struct Task {
   ident::IdentifyOptions opt;
@@ -188,7 +184,7 @@ class ParallelIdentification {
   }
 
   const acq::LoadedRecord& load(std::size_t index) {
-    const std::lock_guard lock(mutex_);
+    const std::lock_guard lock(loadMutex_);  // not mutex_: an import must not hold up the others' progress
     auto it = loaded_.find(index);
     if (it == loaded_.end()) {
       it = loaded_.emplace(index, setup_.load(index)).first;
@@ -275,9 +271,10 @@ class ParallelIdentification {
   const std::function<bool()>& cancelled_;
   int workers_ = 1;
   double total_ = 0.0, done_ = 0.0;  // generations of the whole job
-  std::mutex mutex_;                 // everything below, the tasks' progress fields and the mailbox's order
+  std::mutex mutex_;                 // posted_, done_, the tasks' progress fields and the mailbox's order
   std::size_t posted_ = 0;           // tasks whose results are posted
-  std::map<std::size_t, acq::LoadedRecord> loaded_;  // each record imported once for both domains
+  std::mutex loadMutex_;
+  std::map<std::size_t, acq::LoadedRecord> loaded_;  // each record imported once for both domains, under loadMutex_
   std::atomic<bool> stop_{false};
 };
 
