@@ -238,18 +238,18 @@ std::pair<std::vector<double>, double> polishRigEffects(const Session& s, const 
   // The left-out measurement sits in the last row: dropped.
   auto fitted = [&](const Eigen::VectorXd& r) { return leaveOut ? r.head(r.size() - 1).eval() : r; };
   double chi2 = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd r;
   try {
-    chi2 = fitted(rr.at(x)).squaredNorm();
+    r = fitted(rr.at(x));
+    chi2 = r.squaredNorm();
   } catch (const std::exception&) {
     return {x, chi2};
   }
   const Eigen::Index n = static_cast<Eigen::Index>(cs.size());
   double lambda = 1e-3;
   for (int it = 0; it < 100 && lambda < 1e12; ++it) {
-    Eigen::VectorXd r;
     Eigen::MatrixXd J;
     try {
-      r = fitted(rr.at(x));
       const Eigen::MatrixXd all = rr.slopes(x);
       J = leaveOut ? all.topRows(all.rows() - 1).eval() : all;
     } catch (const std::exception&) {
@@ -264,14 +264,16 @@ std::pair<std::vector<double>, double> polishRigEffects(const Session& s, const 
       const Eigen::VectorXd step = -A.ldlt().solve(g);
       std::vector<double> trial = x;
       for (Eigen::Index i = 0; i < n; ++i) trial[static_cast<size_t>(i)] = std::clamp(x[static_cast<size_t>(i)] + step[i], 0.0, 1.0);
+      Eigen::VectorXd rt;
       double c = std::numeric_limits<double>::infinity();
       try {
-        c = fitted(rr.at(trial)).squaredNorm();
+        rt = fitted(rr.at(trial));
+        c = rt.squaredNorm();
       } catch (const std::exception&) {
       }
       if (c < chi2) {
         const double gain = chi2 - c;
-        x = trial, chi2 = c, lambda = std::max(lambda / 4.0, 1e-9), accepted = true;
+        x = trial, r = std::move(rt), chi2 = c, lambda = std::max(lambda / 4.0, 1e-9), accepted = true;
         if (gain <= 1e-6 * std::max(chi2, 1.0)) return {x, chi2};  // far below a unit of chi-square
       } else {
         lambda *= 4.0;
