@@ -228,6 +228,15 @@ std::vector<double> unitCoordinates(const std::vector<const Candidate*>& cs, con
   return x;
 }
 
+std::vector<double> valuesFromUnit(const std::vector<const Candidate*>& cs, const std::vector<double>& x) {
+  std::vector<double> v(cs.size());
+  for (size_t i = 0; i < cs.size(); ++i) v[i] = effectFromX(x[i], *cs[i]);
+  return v;
+}
+
+// Whether an eigenvalue of J^T J is a direction the measurements see, not round-off.
+bool seenDirection(double lambda, double largest) { return lambda > 1e-12 * std::max(largest, 1e-300); }
+
 // Levenberg-Marquardt on the effects' unit coordinates, kept within [0, 1], from `x`: the
 // chi-square of every measurement of `on` but `leaveOut`. Returns the best point reached
 // and its chi-square (infinity where the model refuses the start).
@@ -340,10 +349,7 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
                                   const StageData& d, std::optional<Measurement> leaveOut, const std::vector<Applied>& fixed,
                                   const std::vector<double>* near) {
   if (near && cs.size() >= 2) {  // a small change of a solved fit: the solution's own well
-    const std::vector<double> x = polishRigEffects(s, cs, unitCoordinates(cs, *near), on, d, leaveOut, fixed).first;
-    std::vector<double> v(cs.size());
-    for (size_t i = 0; i < cs.size(); ++i) v[i] = effectFromX(x[i], *cs[i]);
-    return v;
+    return valuesFromUnit(cs, polishRigEffects(s, cs, unitCoordinates(cs, *near), on, d, leaveOut, fixed).first);
   }
   std::vector<double> v;
   // Round one adds the effects one by one, each fitted with those before it (a global 1-D
@@ -380,9 +386,7 @@ std::vector<double> fitRigEffects(const Session& s, const std::vector<const Cand
     const auto [x, chi2] = polishRigEffects(s, cs, x0, on, d, leaveOut, fixed);
     if (chi2 < best) best = chi2, bestX = x;
   }
-  if (bestX.empty()) return v;
-  for (size_t i = 0; i < cs.size(); ++i) v[i] = effectFromX(bestX[i], *cs[i]);
-  return v;
+  return bestX.empty() ? v : valuesFromUnit(cs, bestX);
 }
 
 double predictionInflation(const Session& s, const std::vector<const Candidate*>& cs, const std::vector<double>& values,
@@ -406,7 +410,7 @@ double predictionInflation(const Session& s, const std::vector<const Candidate*>
   for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
     const double gk = g.dot(es.eigenvectors().col(k));
     if (gk == 0.0) continue;
-    if (!(es.eigenvalues()[k] > 1e-12 * std::max(top, 1e-300))) return std::numeric_limits<double>::infinity();
+    if (!seenDirection(es.eigenvalues()[k], top)) return std::numeric_limits<double>::infinity();
     v += gk * gk / es.eigenvalues()[k];
   }
   return std::sqrt(1.0 + v);
@@ -420,8 +424,9 @@ std::vector<double> rigEffectStdErrors(const Session& s, const std::vector<const
   Eigen::MatrixXd J;
   try {
     const RigResiduals rr(s, cs, on, d, std::nullopt, fixed);
-    r = rr.at(unitCoordinates(cs, values));
-    J = rr.slopes(unitCoordinates(cs, values));
+    const std::vector<double> x = unitCoordinates(cs, values);
+    r = rr.at(x);
+    J = rr.slopes(x);
   } catch (const std::exception&) {
     return std::vector<double>(n, undetermined);
   }
@@ -435,7 +440,7 @@ std::vector<double> rigEffectStdErrors(const Session& s, const std::vector<const
   Eigen::VectorXd var = Eigen::VectorXd::Zero(p);
   for (Eigen::Index k = 0; k < p; ++k) {
     const double lambda = es.eigenvalues()[k];
-    const bool seen = lambda > 1e-12 * std::max(top, 1e-300) && m >= p;
+    const bool seen = seenDirection(lambda, top) && m >= p;
     for (Eigen::Index i = 0; i < p; ++i) {
       const double vik = es.eigenvectors()(i, k);
       if (vik == 0.0) continue;
